@@ -1,0 +1,85 @@
+"""Physics checks of the workflow configuration that a JSON schema cannot express.
+
+``workflow/Snakefile`` validates the config against
+``workflow/schemas/config.schema.yaml`` first (types, ranges, unknown keys) and
+then calls :func:`check_config`, so that a bad value stops the run before any
+job starts, with a message naming the key and the allowed range.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from typing import Any
+
+from .rods.ratios import parse_gamma
+
+__all__ = ["ConfigError", "check_config", "beta_grid"]
+
+
+class ConfigError(ValueError):
+    """A configuration value is out of its allowed range."""
+
+
+def _fail(key: str, message: str):
+    raise ConfigError(f"config key '{key}': {message}")
+
+
+def _gamma(key: str, value: Any):
+    try:
+        return parse_gamma(value)
+    except ValueError as error:
+        _fail(key, str(error))
+
+
+def _resolution(key: str, value: Any, ratio) -> None:
+    unit = ratio.p * ratio.s
+    if value % unit:
+        _fail(
+            key,
+            f"{value} grid points per unit time is not a multiple of p*s = {unit} for "
+            f"gamma = {ratio}; every memory shift must land on the grid (eq. 2.18)",
+        )
+
+
+def beta_grid(beta_config: Mapping[str, Any]):
+    """The log-spaced β grid of ``pbeta.beta`` = {min, max, count}."""
+    import numpy as np
+
+    lo, hi, count = float(beta_config["min"]), float(beta_config["max"]), int(beta_config["count"])
+    if count == 1:
+        return np.array([lo])
+    return np.geomspace(lo, hi, count)
+
+
+def check_config(config: Mapping[str, Any]) -> None:
+    """Raise :class:`ConfigError` naming the first key whose value is physically invalid."""
+    pbeta = config.get("pbeta")
+    if pbeta is None:
+        return
+    ratios = [_gamma(f"pbeta.gammas[{i}]", g) for i, g in enumerate(pbeta["gammas"])]
+    if len({(r.p, r.s) for r in ratios}) != len(ratios):
+        _fail("pbeta.gammas", f"lists the same length ratio twice ({pbeta['gammas']})")
+    beta = pbeta["beta"]
+    if not beta["min"] <= beta["max"]:
+        _fail("pbeta.beta", f"min = {beta['min']} must be <= max = {beta['max']}")
+    if beta["count"] == 1 and beta["min"] != beta["max"]:
+        _fail("pbeta.beta.count", "is 1, so min and max must be equal")
+    if pbeta["resolution"] is not None:
+        for i, ratio in enumerate(ratios):
+            _resolution(f"pbeta.resolution (for pbeta.gammas[{i}] = {ratio})",
+                        pbeta["resolution"], ratio)  # fmt: skip
+    traj = pbeta["trajectory"]
+    ratio = _gamma("pbeta.trajectory.gamma", traj["gamma"])
+    _resolution("pbeta.trajectory.resolution", traj["resolution"], ratio)
+    bench = pbeta["benchmark"]
+    ratio = _gamma("pbeta.benchmark.gamma", bench["gamma"])
+    if ratio.p == ratio.s:
+        _fail("pbeta.benchmark.gamma", "gamma = 1 has no discretisation error to measure")
+    ref = bench["reference_resolution"]
+    _resolution("pbeta.benchmark.reference_resolution", ref, ratio)
+    for i, res in enumerate(bench["resolutions"]):
+        key = f"pbeta.benchmark.resolutions[{i}]"
+        _resolution(key, res, ratio)
+        if ref % res or res >= ref:
+            _fail(key, f"{res} must divide reference_resolution = {ref} and be smaller "
+                       "(the coarse noise is aggregated from the reference noise)")  # fmt: skip

@@ -1,0 +1,148 @@
+"""Cost against accuracy of the memory-equation solver (issue: speed and accuracy both count).
+
+The discretisation bias of ⟨ε⟩ is tiny compared with the spread of ε, so it is
+measured with common random numbers: each collision's noise is drawn once at
+the reference resolution and aggregated to every coarser grid (the coarse
+increments of a Brownian path are sums of its fine increments), with the same
+start phase. The paired differences ε_r − ε_ref then have a small variance and
+resolve biases far below the statistical error of ⟨ε⟩ itself.
+"""
+
+from __future__ import annotations
+
+import time
+
+import numpy as np
+import xarray as xr
+
+from .memory_equation import _draw_noise, grid_spec, sample_exact, solve_from_noise
+from .ratios import parse_gamma
+
+__all__ = ["benchmark_exact", "aggregate_noise"]
+
+
+def aggregate_noise(z, factor):
+    """Normals of a grid ``factor`` times coarser: sums of ``factor`` fine ones / √factor."""
+    n, m = z.shape
+    if m % factor:
+        raise ValueError(f"cannot aggregate {m} steps by {factor}")
+    return z.reshape(n, m // factor, factor).sum(axis=2) / np.sqrt(factor)
+
+
+def _throughput(gamma, beta, resolution, *, seed, min_seconds=0.3, min_samples=64):
+    """Samples per second on one thread (noise generation included), after a warm-up."""
+    sample_exact(gamma, beta, 4, seed=seed, resolution=resolution, threads=1)  # compile/warm
+    n = min_samples
+    while True:
+        t0 = time.perf_counter()
+        sample_exact(gamma, beta, n, seed=seed, resolution=resolution, threads=1)
+        elapsed = time.perf_counter() - t0
+        if elapsed >= min_seconds or n >= 1 << 20:
+            return n / elapsed
+        n *= 2
+
+
+def benchmark_exact(gamma, betas, resolutions, *, samples, reference_resolution, seeds,
+                    chunk=100, log=None):  # fmt: skip
+    """Bias of ⟨ε⟩ and ⟨ε²⟩ against a fine reference, and samples/s per core, per (β, resolution).
+
+    Parameters
+    ----------
+    gamma : str, Fraction or (int, int)
+        Length ratio p/s.
+    betas : sequence of float
+        β values.
+    resolutions : sequence of int
+        Grid points per unit τ; each must divide ``reference_resolution``.
+    samples : int
+        Paired collisions per β.
+    reference_resolution : int
+        The fine grid the errors are measured against.
+    seeds : sequence of int or SeedSequence
+        One per β.
+
+    Returns
+    -------
+    xarray.Dataset
+        ``bias_mean_epsilon(beta, resolution)`` with its standard error,
+        ``bias_mean_epsilon_sq``, ``samples_per_second`` and the reference
+        moments.
+    """
+    ratio = parse_gamma(gamma)
+    betas = np.asarray(betas, dtype=float)
+    resolutions = np.asarray(resolutions, dtype=np.int64)
+    ref_grid = grid_spec(ratio, int(reference_resolution))
+    shape = (betas.size, resolutions.size)
+    bias, bias_se = np.empty(shape), np.empty(shape)
+    bias2, bias2_se = np.empty(shape), np.empty(shape)
+    rate = np.empty(shape)
+    ref_mean, ref_mean_sq, ref_se = np.empty(betas.size), np.empty(betas.size), np.empty(betas.size)
+    ref_rate = np.empty(betas.size)
+    for b, (beta, seed) in enumerate(zip(betas, seeds, strict=True)):
+        rng = np.random.Generator(np.random.PCG64(seed))
+        eps_ref = []
+        eps_coarse = [[] for _ in resolutions]
+        done = 0
+        while done < samples:
+            m = min(chunk, samples - done)
+            z_short, z_long, u = _draw_noise(rng, m, ref_grid)
+            eps_ref.append(
+                solve_from_noise(ratio, beta, z_short, z_long, u, resolution=ref_grid.resolution)
+            )
+            for r, res in enumerate(resolutions):
+                factor = ref_grid.resolution // int(res)
+                eps_coarse[r].append(
+                    solve_from_noise(
+                        ratio, beta, aggregate_noise(z_short, factor),
+                        aggregate_noise(z_long, factor), u, resolution=int(res),
+                    )
+                )  # fmt: skip
+            done += m
+        eps_ref = np.concatenate(eps_ref)
+        ref_mean[b], ref_mean_sq[b] = eps_ref.mean(), (eps_ref**2).mean()
+        ref_se[b] = eps_ref.std(ddof=1) / np.sqrt(eps_ref.size)
+        for r, res in enumerate(resolutions):
+            eps = np.concatenate(eps_coarse[r])
+            d, d2 = eps - eps_ref, eps**2 - eps_ref**2
+            bias[b, r], bias_se[b, r] = d.mean(), d.std(ddof=1) / np.sqrt(d.size)
+            bias2[b, r], bias2_se[b, r] = d2.mean(), d2.std(ddof=1) / np.sqrt(d2.size)
+            rate[b, r] = _throughput(ratio, beta, int(res), seed=seed)
+        ref_rate[b] = _throughput(ratio, beta, ref_grid.resolution, seed=seed, min_samples=4)
+        if log is not None:
+            log(f"beta={beta:.4g}: bias <eps> = {np.array2string(bias[b], precision=5)}, "
+                f"samples/s = {np.array2string(rate[b], precision=0)}")  # fmt: skip
+    dims = ("beta", "resolution")
+    return xr.Dataset(
+        {
+            "bias_mean_epsilon": (dims, bias, {"units": "1", "long_name":
+                "<epsilon> at this resolution minus <epsilon> at the reference resolution "
+                "(same noise)"}),
+            "stderr_bias_mean_epsilon": (dims, bias_se, {"units": "1", "long_name":
+                "standard error of bias_mean_epsilon (paired samples)"}),
+            "bias_mean_epsilon_sq": (dims, bias2, {"units": "1", "long_name":
+                "<epsilon^2> at this resolution minus <epsilon^2> at the reference resolution"}),
+            "stderr_bias_mean_epsilon_sq": (dims, bias2_se, {"units": "1", "long_name":
+                "standard error of bias_mean_epsilon_sq (paired samples)"}),
+            "samples_per_second": (dims, rate, {"units": "1/s", "long_name":
+                "collisions solved per second on one thread, noise generation included"}),
+            "reference_mean_epsilon": (("beta",), ref_mean, {"units": "1", "long_name":
+                "<epsilon> at the reference resolution"}),
+            "reference_stderr_mean_epsilon": (("beta",), ref_se, {"units": "1", "long_name":
+                "standard error of reference_mean_epsilon"}),
+            "reference_mean_epsilon_sq": (("beta",), ref_mean_sq, {"units": "1", "long_name":
+                "<epsilon^2> at the reference resolution"}),
+            "reference_samples_per_second": (("beta",), ref_rate, {"units": "1/s", "long_name":
+                "collisions per second on one thread at the reference resolution"}),
+        },
+        coords={
+            "beta": ("beta", betas, {"units": "1", "long_name": "beta = E_tr / T_B"}),
+            "resolution": ("resolution", resolutions, {"units": "1/tau", "long_name":
+                "grid points per unit dimensionless time"}),
+        },
+        attrs={
+            "title": f"cost and discretisation bias of the memory-equation solver, gamma = {ratio}",
+            "gamma": str(ratio),
+            "reference_resolution": int(reference_resolution),
+            "samples": int(samples),
+        },
+    )  # fmt: skip

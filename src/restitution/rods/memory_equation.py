@@ -1,0 +1,484 @@
+"""The "exact" two-rod collision: the memory equation (2.18) of the thesis.
+
+In the hard-core limit the normalised velocity gain w(τ) of two colliding rods
+with length ratio γ = p/s obeys (eq. 2.18)
+
+    w(τ) = max(0, max_{τ' ≤ τ} { τ' − τ₀ − Σ_{i=1,2} Σ_{ν≥1} w(τ' − νΓ_i) + q(τ') }),
+
+with Γ₁ = 1 + γ, Γ₂ = 1 + 1/γ and q the bath noise (two periodic Brownian
+bridges, eq. 2.21, see :mod:`restitution.rods.bridges`). The coefficient of
+restitution is ε = w(τ* + p + s) − 1 (eq. 2.22, sec. 2.2.3), τ* the start of
+contact.
+
+Discretisation
+--------------
+The grid spacing is Δτ = 1/(p s K) for an integer K, so that Γ₁ = p(p+s)K Δτ,
+Γ₂ = s(p+s)K Δτ and the collision window p + s = ps(p+s)K Δτ are whole numbers
+of steps: every memory shift νΓ_i lands on a grid point and the memory sums
+can be kept as running sums, S_i(τ) = S_i(τ − Γ_i) + w(τ − Γ_i), which makes
+each step O(1). ``resolution`` = grid points per unit τ = p s K.
+
+Start of contact. The rods start far apart (τ₀ → ∞) with a uniformly
+distributed phase, so the contact starts at the first passage of the free
+approach F(τ) = τ + q(τ) through a level L that is uniform modulo the period
+(F(τ + p + s) = F(τ) + p + s). On the grid, the first passage happens at a
+record point j of F (a value above every earlier one), with probability
+proportional to the record increment F_j − max_{i<j} F_i. We start the
+collision exactly *at* that grid point (w(τ*) = 0 with zero overshoot): any
+overshoot of w at the first step would be subtracted again by the memory terms
+later and break, e.g., ε ≡ 1 at γ = 1 (eq. 2.38).
+
+With this construction the discrete solution keeps every exact property of
+sec. 2.2 to rounding: ε = γ for q ≡ 0, ε ≡ 1 for γ = 1, ξ ≤ ε ≤ 1/ξ.
+
+Accuracy. The running maximum of a Brownian path sampled on a grid is biased
+low by O(√(Δτ/β)); in ε these errors largely cancel (the memory terms are
+biased the same way) and the bias of ⟨ε⟩ is measured in ``benchmarks/``. As
+β → 0 the path rises by p + s within a time ~(p + s)²β around the maximum of
+q, so the grid must resolve Δτ ≪ β or the records collapse onto one point and
+produce a spurious spike at ε = 1/ξ; :func:`default_resolution` scales the
+grid with 1/β there.
+"""
+
+from __future__ import annotations
+
+import math
+import numbers
+from concurrent.futures import ThreadPoolExecutor
+
+import numba
+import numpy as np
+
+from .bridges import bridge_step_sd, periodic_bridge
+from .ratios import LengthRatio, parse_gamma
+
+__all__ = [
+    "GridSpec",
+    "collision_trajectory",
+    "default_resolution",
+    "grid_spec",
+    "sample_exact",
+    "solve_from_noise",
+]
+
+#: Resolution (grid points per unit τ) used at β ≥ ``_BETA_CROSSOVER``.
+BASE_RESOLUTION = 2000
+#: Below this β the grid spacing is tied to β: Δτ = β / ``STEPS_PER_BETA``.
+STEPS_PER_BETA = 10.0
+_BETA_CROSSOVER = STEPS_PER_BETA / BASE_RESOLUTION
+#: Normal variates per chunk of samples (bounds the memory of one chunk: 16 MiB).
+_CHUNK_NORMALS = 1 << 21
+_MAX_CHUNK_SAMPLES = 1024
+
+
+class GridSpec:
+    """The time grid of one collision (see module docstring).
+
+    Attributes
+    ----------
+    ratio : LengthRatio
+    steps_per_slab : int
+        K; Δτ = 1/(p s K).
+    step : float
+        Δτ.
+    n_short, n_long : int
+        Grid steps in Γ₁ and Γ₂.
+    n_window : int
+        Grid steps in the collision window p + s.
+    """
+
+    __slots__ = ("ratio", "steps_per_slab", "step", "n_short", "n_long", "n_window")
+
+    def __init__(self, ratio: LengthRatio, steps_per_slab: int):
+        p, s = ratio
+        self.ratio = ratio
+        self.steps_per_slab = int(steps_per_slab)
+        self.step = 1.0 / (p * s * self.steps_per_slab)
+        self.n_short = p * (p + s) * self.steps_per_slab
+        self.n_long = s * (p + s) * self.steps_per_slab
+        self.n_window = p * s * (p + s) * self.steps_per_slab
+
+    @property
+    def resolution(self) -> int:
+        """Grid points per unit τ, p s K."""
+        return self.ratio.p * self.ratio.s * self.steps_per_slab
+
+    def __repr__(self) -> str:
+        return f"GridSpec(gamma={self.ratio}, resolution={self.resolution})"
+
+
+def default_resolution(gamma, beta) -> int:
+    """Grid resolution (points per unit τ) that :func:`sample_exact` uses by default.
+
+    ``BASE_RESOLUTION`` points per unit τ for β ≥ 0.005, and Δτ = β/10 below,
+    rounded up to a multiple of p s (so that every memory shift is on the
+    grid). The bias of ⟨ε⟩ this gives is measured in ``benchmarks/`` and
+    documented in the README.
+    """
+    ratio = parse_gamma(gamma)
+    beta = _check_beta(beta)
+    if math.isinf(beta):
+        target = ratio.p * ratio.s
+    else:
+        target = max(BASE_RESOLUTION, math.ceil(STEPS_PER_BETA / beta))
+    unit = ratio.p * ratio.s
+    return int(unit * math.ceil(target / unit))
+
+
+def grid_spec(gamma, resolution) -> GridSpec:
+    """Validate ``resolution`` for ``gamma`` and return the grid."""
+    ratio = parse_gamma(gamma)
+    unit = ratio.p * ratio.s
+    if (
+        not isinstance(resolution, numbers.Integral)
+        or isinstance(resolution, bool)
+        or resolution < 1
+    ):
+        raise ValueError(f"resolution must be a positive integer (got {resolution!r})")
+    if resolution % unit:
+        lower = max(unit, unit * (resolution // unit))
+        raise ValueError(
+            f"resolution must be a multiple of p*s = {unit} for gamma = {ratio}, so that "
+            f"every memory shift ν Γ_i lands on the grid (got {resolution}; "
+            f"nearest allowed: {lower} or {lower + unit})"
+        )
+    return GridSpec(ratio, resolution // unit)
+
+
+def _check_beta(beta) -> float:
+    try:
+        value = float(beta)
+    except (TypeError, ValueError):
+        raise ValueError(f"beta must be a positive number (got {beta!r})") from None
+    if not value > 0:  # also catches NaN
+        raise ValueError(f"beta must be > 0 (got {beta!r}); use inf for cold baths")
+    return value
+
+
+def _check_n(n) -> int:
+    if not isinstance(n, numbers.Integral) or isinstance(n, bool) or n < 1:
+        raise ValueError(f"n must be an integer >= 1 (got {n!r})")
+    return int(n)
+
+
+# --------------------------------------------------------------------------------------
+# numba kernels
+# --------------------------------------------------------------------------------------
+
+
+@numba.njit(cache=True, nogil=True)
+def _free_approach(q_short, q_long, step, out):
+    """F_j = j Δτ + q₁(jΔτ) + q₂(jΔτ) over one period p + s (the free approach)."""
+    n_short = q_short.shape[0]
+    n_long = q_long.shape[0]
+    for j in range(out.shape[0]):
+        out[j] = j * step + q_short[j % n_short] + q_long[j % n_long]
+
+
+@numba.njit(cache=True, nogil=True)
+def _contact_start(free, period, u):
+    """Grid index of the start of contact for a level uniform modulo the period.
+
+    ``free`` holds F over one period; F_{j + n} = F_j + period. The running
+    maximum entering the period is max(F) − period (the previous period's
+    maximum), so one pass finds every record and its increment; the increments
+    add up to ``period``. The record whose cumulative increment first reaches
+    ``u · period`` is the first passage of the level.
+    """
+    n = free.shape[0]
+    top = free[0]
+    for j in range(1, n):
+        if free[j] > top:
+            top = free[j]
+    running = top - period
+    target = u * period
+    cumulative = 0.0
+    last_record = 0
+    for j in range(n):
+        if free[j] > running:
+            cumulative += free[j] - running
+            running = free[j]
+            last_record = j
+            if cumulative >= target:
+                return j
+    return last_record  # u * period rounded above the sum of increments
+
+
+@numba.njit(cache=True, nogil=True)
+def _solve_window(free, start, period, n_short, n_long, w, memory_short, memory_long):
+    """Solve eq. (2.18) on the collision window; return ε = w(τ* + p + s) − 1.
+
+    ``w``, ``memory_short`` and ``memory_long`` (length n + 1, n = len(free))
+    receive w and the two memory sums Σ_ν w(τ − νΓ_i) at τ = τ* + k Δτ. The
+    approach relative to contact is g_k = F_{start+k} − F_start (+ period on
+    wrap-around), computed as (F_i − F_start) + period so that g_n = period
+    exactly.
+    """
+    n = free.shape[0]
+    f0 = free[start]
+    w[0] = 0.0
+    memory_short[0] = 0.0
+    memory_long[0] = 0.0
+    for k in range(1, n + 1):
+        i = start + k
+        if i >= n:
+            g = (free[i - n] - f0) + period
+        else:
+            g = free[i] - f0
+        m1 = 0.0
+        if k >= n_short:
+            m1 = memory_short[k - n_short] + w[k - n_short]
+        m2 = 0.0
+        if k >= n_long:
+            m2 = memory_long[k - n_long] + w[k - n_long]
+        memory_short[k] = m1
+        memory_long[k] = m2
+        h = g - m1 - m2
+        w[k] = h if h > w[k - 1] else w[k - 1]
+    return w[n] - 1.0
+
+
+@numba.njit(cache=True, nogil=True)
+def _solve_one(z_short, z_long, u, sd_short, sd_long, grid_step, period, q_short, q_long, free,
+               w, memory_short, memory_long):  # fmt: skip
+    periodic_bridge(z_short, sd_short, q_short)
+    periodic_bridge(z_long, sd_long, q_long)
+    _free_approach(q_short, q_long, grid_step, free)
+    start = _contact_start(free, period, u)
+    eps = _solve_window(
+        free, start, period, q_short.shape[0], q_long.shape[0], w, memory_short, memory_long
+    )
+    return eps, start
+
+
+@numba.njit(cache=True, nogil=True)
+def _solve_batch(z_short, z_long, u, sd_short, sd_long, grid_step, period, n_window, out):
+    """ε for every row of the noise arrays (serial; parallelism is over chunks)."""
+    n_short = z_short.shape[1]
+    n_long = z_long.shape[1]
+    q_short = np.empty(n_short)
+    q_long = np.empty(n_long)
+    free = np.empty(n_window)
+    w = np.empty(n_window + 1)
+    memory_short = np.empty(n_window + 1)
+    memory_long = np.empty(n_window + 1)
+    for r in range(out.shape[0]):
+        out[r], _ = _solve_one(
+            z_short[r], z_long[r], u[r], sd_short, sd_long, grid_step, period,
+            q_short, q_long, free, w, memory_short, memory_long,
+        )  # fmt: skip
+
+
+# --------------------------------------------------------------------------------------
+# public API
+# --------------------------------------------------------------------------------------
+
+
+def _seed_children(seed, n_children):
+    """Independent SeedSequences for chunk 0 … n−1 (without mutating ``seed``)."""
+    if isinstance(seed, np.random.SeedSequence):
+        root = seed
+    elif isinstance(seed, numbers.Integral) and not isinstance(seed, bool) and seed >= 0:
+        root = np.random.SeedSequence(int(seed))
+    else:
+        raise ValueError(
+            f"seed must be a non-negative integer or numpy.random.SeedSequence (got {seed!r})"
+        )
+    return [
+        np.random.SeedSequence(root.entropy, spawn_key=(*root.spawn_key, i))
+        for i in range(n_children)
+    ]
+
+
+def _draw_noise(rng, n, grid):
+    """Standard normals for both bridges and the uniform start phase of n collisions."""
+    z_short = rng.standard_normal((n, grid.n_short))
+    z_long = rng.standard_normal((n, grid.n_long))
+    u = rng.random(n)
+    return z_short, z_long, u
+
+
+def solve_from_noise(gamma, beta, z_short, z_long, u, *, resolution, beta_long=None):
+    """Solve eq. (2.18) for given standard-normal noise (the kernel behind :func:`sample_exact`).
+
+    Parameters
+    ----------
+    gamma : str, Fraction or (int, int)
+        Length ratio p/s.
+    beta : float
+        β₁ = E_tr/T_B⁽¹⁾ of the shorter rod (``inf``: its bath is cold).
+    z_short, z_long : numpy.ndarray, shape (n, n₁) and (n, n₂)
+        Standard normals building q₁ and q₂ (n₁, n₂ = grid steps in Γ₁, Γ₂).
+    u : numpy.ndarray, shape (n,)
+        Uniform variates in [0, 1) choosing the phase of the start of contact.
+    resolution : int
+        Grid points per unit τ (a multiple of p s).
+    beta_long : float, optional
+        β₂ of the longer rod if its bath temperature differs (default: β).
+
+    Returns
+    -------
+    numpy.ndarray, shape (n,)
+        ε per collision.
+    """
+    grid = grid_spec(gamma, resolution)
+    beta = _check_beta(beta)
+    beta_long = beta if beta_long is None else _check_beta(beta_long)
+    z_short = np.ascontiguousarray(z_short, dtype=float)
+    z_long = np.ascontiguousarray(z_long, dtype=float)
+    u = np.ascontiguousarray(u, dtype=float)
+    if z_short.shape[1:] != (grid.n_short,) or z_long.shape[1:] != (grid.n_long,):
+        raise ValueError(
+            f"noise arrays must have shapes (n, {grid.n_short}) and (n, {grid.n_long}) "
+            f"for {grid} (got {z_short.shape} and {z_long.shape})"
+        )
+    out = np.empty(z_short.shape[0])
+    _solve_batch(
+        z_short, z_long, u,
+        bridge_step_sd(grid.step, beta), bridge_step_sd(grid.step, beta_long),
+        grid.step, float(grid.ratio.period), grid.n_window, out,
+    )  # fmt: skip
+    return out
+
+
+def sample_exact(gamma, beta, n, *, seed, resolution=None, beta_long=None, threads=None):
+    """Draw coefficients of restitution by solving the memory equation.
+
+    Solves eq. (2.18) of the thesis for ``n`` independent realisations of the
+    bath noise q(τ) (two periodic Brownian bridges, eq. 2.21) and returns
+    ε = w(τ* + p + s) − 1 (eq. 2.22).
+
+    Parameters
+    ----------
+    gamma : str, Fraction or (int, int)
+        Length ratio l₁/l₂ = p/s of the two rods, 0 < p ≤ s.
+    beta : float
+        E_tr / T_B, dimensionless; ``inf`` for cold baths (then ε = γ).
+    n : int
+        Number of collisions, ≥ 1.
+    seed : int or numpy.random.SeedSequence
+        Root of the random streams. Samples are drawn in fixed chunks, each
+        with its own child stream, so the result does not depend on
+        ``threads`` and the first m of n samples equal those of a call with n = m.
+    resolution : int, optional
+        Grid points per unit τ, a multiple of p s; default
+        :func:`default_resolution` (β-dependent).
+    beta_long : float, optional
+        E_tr / T_B⁽²⁾ for the longer rod when the two bath temperatures
+        differ (the gas' "exact" rule); default ``beta``.
+    threads : int, optional
+        Worker threads (default ``numba.get_num_threads()``).
+
+    Returns
+    -------
+    numpy.ndarray, shape (n,)
+        ε, each in [ξ, 1/ξ], ξ = 1/(p + s − 1) (eqs. 2.32–2.35).
+
+    Raises
+    ------
+    ValueError
+        For γ not a ratio p/s of positive integers with p ≤ s, β ≤ 0 or NaN,
+        n < 1, or a resolution that is not a multiple of p s.
+    """
+    ratio = parse_gamma(gamma)
+    beta = _check_beta(beta)
+    beta_long = beta if beta_long is None else _check_beta(beta_long)
+    n = _check_n(n)
+    if math.isinf(beta) and math.isinf(beta_long):
+        # Cold baths: q ≡ 0 and the collision is deterministic, ε = γ (sec. 2.2.2).
+        _seed_children(seed, 1)  # validate the seed all the same
+        return np.full(n, ratio.gamma)
+    if resolution is None:
+        resolution = default_resolution(ratio, min(beta, beta_long))
+    grid = grid_spec(ratio, resolution)
+    chunk = max(1, min(_MAX_CHUNK_SAMPLES, _CHUNK_NORMALS // (grid.n_short + grid.n_long)))
+    n_chunks = -(-n // chunk)
+    children = _seed_children(seed, n_chunks)
+    out = np.empty(n)
+    sd_short = bridge_step_sd(grid.step, beta)
+    sd_long = bridge_step_sd(grid.step, beta_long)
+    period = float(ratio.period)
+
+    def run(i):
+        lo, hi = i * chunk, min(n, (i + 1) * chunk)
+        rng = np.random.Generator(np.random.PCG64(children[i]))
+        z_short, z_long, u = _draw_noise(rng, chunk, grid)
+        # Always draw a full chunk so the stream of chunk i is the same for every n.
+        buf = np.empty(chunk)
+        m = hi - lo
+        _solve_batch(
+            z_short[:m], z_long[:m], u[:m], sd_short, sd_long, grid.step, period,
+            grid.n_window, buf[:m],
+        )  # fmt: skip
+        out[lo:hi] = buf[:m]
+
+    threads = numba.get_num_threads() if threads is None else int(threads)
+    if threads <= 1 or n_chunks == 1:
+        for i in range(n_chunks):
+            run(i)
+    else:
+        with ThreadPoolExecutor(max_workers=threads) as pool:
+            list(pool.map(run, range(n_chunks)))
+    return out
+
+
+def collision_trajectory(gamma, beta, *, seed, resolution=None, beta_long=None):
+    """One collision's full trajectory, for plotting (thesis Fig. 2.1).
+
+    Parameters
+    ----------
+    gamma, beta, seed, resolution, beta_long
+        As in :func:`sample_exact` (this is the collision that
+        ``sample_exact(gamma, beta, 1, seed=seed, resolution=resolution)`` returns).
+
+    Returns
+    -------
+    dict
+        ``tau`` (time since first contact, over [−(p+s)/4, 5(p+s)/4]),
+        ``approach`` (τ − τ₀ + q(τ): the free approach, zero at τ*),
+        ``q`` (q(τ) − q(τ*)), ``w``, ``memory_short`` and ``memory_long``
+        (Σ_ν w(τ − νΓ_i) for i = 1, 2; NaN after the window), ``tau_star`` (absolute start of
+        contact on the noise's grid), ``epsilon``, ``resolution``.
+    """
+    ratio = parse_gamma(gamma)
+    beta = _check_beta(beta)
+    beta_long = beta if beta_long is None else _check_beta(beta_long)
+    if resolution is None:
+        resolution = default_resolution(ratio, min(beta, beta_long))
+    grid = grid_spec(ratio, resolution)
+    chunk = max(1, min(_MAX_CHUNK_SAMPLES, _CHUNK_NORMALS // (grid.n_short + grid.n_long)))
+    rng = np.random.Generator(np.random.PCG64(_seed_children(seed, 1)[0]))
+    z_short, z_long, u = _draw_noise(rng, chunk, grid)
+    n = grid.n_window
+    q_short, q_long, free = np.empty(grid.n_short), np.empty(grid.n_long), np.empty(n)
+    w, m_short, m_long = np.empty(n + 1), np.empty(n + 1), np.empty(n + 1)
+    eps, start = _solve_one(
+        z_short[0], z_long[0], u[0],
+        bridge_step_sd(grid.step, beta), bridge_step_sd(grid.step, beta_long),
+        grid.step, float(ratio.period), q_short, q_long, free, w, m_short, m_long,
+    )  # fmt: skip
+    # Extend to a quarter period before and after the window: before contact
+    # w = 0; after p + s, w is constant (maximum collision time, sec. 2.2.3).
+    pad = n // 4
+    k = np.arange(-pad, n + pad + 1)
+    idx = start + k
+    wraps, phase = np.divmod(idx, n)
+    approach = (free[phase] - free[start]) + wraps * ratio.period
+    tau = k * grid.step
+    inside = np.clip(k, 0, n)
+    before, after = k < 0, k > n
+    w_full = np.where(before, 0.0, w[inside])
+    # The memory sums keep growing after the window but no longer matter; not computed.
+    ms_full = np.where(before, 0.0, np.where(after, np.nan, m_short[inside]))
+    ml_full = np.where(before, 0.0, np.where(after, np.nan, m_long[inside]))
+    return {
+        "tau": tau,
+        "approach": approach,
+        "q": approach - tau,
+        "w": w_full,
+        "memory_short": ms_full,
+        "memory_long": ml_full,
+        "tau_star": start * grid.step,
+        "epsilon": eps,
+        "resolution": grid.resolution,
+    }

@@ -1,0 +1,61 @@
+"""The Monte-Carlo stage: histograms, moments and config checks."""
+
+import numpy as np
+import pytest
+
+from restitution.config import ConfigError, beta_grid, check_config
+from restitution.rods.monte_carlo import pbeta_histograms, summarize_samples
+
+
+def test_histogram_normalised_and_moments():
+    ds = pbeta_histograms("4/5", [0.5, 5.0], 2000, seeds=[1, 2], bins=40, resolution=200)
+    widths = np.diff(ds.epsilon_edges.values)
+    np.testing.assert_allclose((ds.pdf * widths).sum("epsilon"), 1.0, rtol=1e-12)
+    assert ds.counts.sum("epsilon").values.tolist() == [2000, 2000]
+    # ⟨ε⟩ decreases towards γ as β grows (sec. 2.2.2) and Var ε shrinks.
+    assert ds.mean_epsilon[0] > ds.mean_epsilon[1] > 0.8
+    assert ds.var_epsilon[0] > ds.var_epsilon[1]
+    assert (ds.min_epsilon >= 1 / 8 - 1e-12).all() and (ds.max_epsilon <= 8 + 1e-12).all()
+    for name, var in {**ds.data_vars, **ds.coords}.items():
+        assert var.attrs.get("units") and var.attrs.get("long_name"), name
+
+
+def test_samples_outside_range_are_an_error_not_clipped():
+    with pytest.raises(ValueError, match="outside"):
+        summarize_samples(np.array([0.5, 9.0]), np.linspace(0.125, 8, 5))
+
+
+def _config(**pbeta):
+    base = {
+        "gammas": ["4/5", "1"], "beta": {"min": 0.1, "max": 100.0, "count": 4},
+        "samples_per_beta": 10, "resolution": None, "bins": 10,
+        "trajectory": {"gamma": "1/2", "beta": 1.0, "resolution": 200},
+        "benchmark": {"gamma": "4/5", "betas": [1.0], "resolutions": [40, 200],
+                      "samples": 5, "reference_resolution": 800},
+    }  # fmt: skip
+    base.update(pbeta)
+    return {"run_name": "t", "base_seed": 1, "pbeta": base}
+
+
+@pytest.mark.parametrize(
+    ("change", "key"),
+    [
+        ({"gammas": ["5/4"]}, "pbeta.gammas[0]"),
+        ({"gammas": ["4/5", "8/10"]}, "pbeta.gammas"),
+        ({"beta": {"min": 10.0, "max": 1.0, "count": 3}}, "pbeta.beta"),
+        ({"resolution": 30}, "pbeta.resolution"),
+        ({"benchmark": {"gamma": "4/5", "betas": [1.0], "resolutions": [60],
+                        "samples": 5, "reference_resolution": 800}},
+         "pbeta.benchmark.resolutions[0]"),
+    ],
+)  # fmt: skip
+def test_config_errors_name_the_key(change, key):
+    with pytest.raises(ConfigError, match=key.replace("[", r"\[").replace("]", r"\]")):
+        check_config(_config(**change))
+
+
+def test_beta_grid_log_spaced():
+    grid = beta_grid({"min": 0.1, "max": 100.0, "count": 16})
+    assert grid.size == 16 and grid[0] == pytest.approx(0.1) and grid[-1] == pytest.approx(100.0)
+    np.testing.assert_allclose(np.diff(np.log(grid)), np.log(1000) / 15)
+    check_config(_config())

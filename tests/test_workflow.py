@@ -1,0 +1,182 @@
+"""End-to-end tests of the Snakemake workflow on the smoke configuration.
+
+Each run happens in a temporary working directory (``--directory``), so the
+repository's own ``results/`` and ``.snakemake/`` are never touched.
+"""
+
+import json
+import subprocess
+import sys
+import textwrap
+from pathlib import Path
+
+import pytest
+
+from restitution.io import read_dataset
+
+pytestmark = pytest.mark.workflow
+
+REPO = Path(__file__).resolve().parents[1]
+SNAKEFILE = REPO / "Snakefile"
+SMOKE_CONFIG = REPO / "config" / "smoke.yaml"
+PROVENANCE = ("restitution_version", "git_revision", "config", "seed")
+
+needs_smoke_config = pytest.mark.skipif(
+    not SMOKE_CONFIG.exists(),
+    reason=f"{SMOKE_CONFIG.relative_to(REPO)} does not exist yet (it arrives with the ch. 2 stage)",
+)
+
+
+def snakemake(*args, workdir, snakefile=SNAKEFILE, timeout=3600):
+    """Run Snakemake in a subprocess with the repository's Snakefile."""
+    argv = [
+        sys.executable,
+        "-m",
+        "snakemake",
+        "-s",
+        str(snakefile),
+        "--directory",
+        str(workdir),
+        *args,
+    ]
+    return subprocess.run(argv, capture_output=True, text=True, timeout=timeout, check=False)
+
+
+def output_of(completed):
+    return f"--- stdout ---\n{completed.stdout}\n--- stderr ---\n{completed.stderr}"
+
+
+@pytest.fixture(scope="module")
+def smoke_run(tmp_path_factory):
+    if not SMOKE_CONFIG.exists():
+        pytest.skip(f"{SMOKE_CONFIG} does not exist yet")
+    workdir = tmp_path_factory.mktemp("smoke")
+    completed = snakemake(
+        "--configfile", str(SMOKE_CONFIG), "--cores", "2", "--quiet", workdir=workdir
+    )
+    return workdir, completed
+
+
+@needs_smoke_config
+def test_smoke_run_succeeds(smoke_run):
+    _, completed = smoke_run
+    assert completed.returncode == 0, output_of(completed)
+
+
+@needs_smoke_config
+def test_second_dry_run_has_nothing_to_do(smoke_run):
+    workdir, completed = smoke_run
+    assert completed.returncode == 0, output_of(completed)
+    again = snakemake("--configfile", str(SMOKE_CONFIG), "--cores", "2", "-n", workdir=workdir)
+    assert again.returncode == 0, output_of(again)
+    assert "Nothing to be done" in again.stdout + again.stderr, output_of(again)
+
+
+@needs_smoke_config
+def test_every_result_has_provenance(smoke_run):
+    workdir, completed = smoke_run
+    assert completed.returncode == 0, output_of(completed)
+    files = sorted((workdir / "results").rglob("*.nc"))
+    assert files, "the smoke run wrote no netCDF file under results/"
+    for path in files:
+        ds = read_dataset(path)
+        for key in PROVENANCE:
+            assert ds.attrs.get(key), f"{path.relative_to(workdir)} lacks attribute {key!r}"
+        json.loads(ds.attrs["config"])
+        json.loads(ds.attrs["seed"])
+
+
+@needs_smoke_config
+def test_figures_come_as_png_and_pdf(smoke_run):
+    workdir, completed = smoke_run
+    assert completed.returncode == 0, output_of(completed)
+    results = workdir / "results"
+    pngs = {p.with_suffix("") for p in results.rglob("*.png")}
+    pdfs = {p.with_suffix("") for p in results.rglob("*.pdf")}
+    assert pngs == pdfs, f"figures lacking a twin: {sorted(map(str, pngs ^ pdfs))}"
+
+
+@needs_smoke_config
+def test_no_temporary_files_left(smoke_run):
+    workdir, completed = smoke_run
+    assert completed.returncode == 0, output_of(completed)
+    leftovers = sorted(str(p) for p in (workdir / "results").rglob(".*.tmp"))
+    assert leftovers == []
+
+
+@needs_smoke_config
+@pytest.mark.parametrize(
+    ("extra_args", "overlay", "key"),
+    [
+        (["--config", "base_seed=-1"], None, "base_seed"),
+        (["--config", "base_sed=1"], None, "base_sed"),
+        ([], "pbeta:\n  samples_per_bet: 10\n", "samples_per_bet"),
+        ([], "pbeta:\n  bins: 1\n", "bins"),
+    ],
+    ids=["negative-seed", "misspelled-top-level-key", "misspelled-nested-key", "too-few-bins"],
+)
+def test_bad_config_stops_before_any_job(tmp_path, extra_args, overlay, key):
+    configfiles = [str(SMOKE_CONFIG)]
+    if overlay is not None:
+        (tmp_path / "overlay.yaml").write_text(overlay)
+        configfiles.append(str(tmp_path / "overlay.yaml"))
+    completed = snakemake(
+        "--configfile", *configfiles, *extra_args, "--cores", "1", workdir=tmp_path
+    )
+    assert completed.returncode != 0, output_of(completed)
+    assert key in completed.stdout + completed.stderr, output_of(completed)
+    assert not (tmp_path / "results").exists(), "a job ran despite the bad config"
+
+
+def test_common_helpers(tmp_path):
+    """register_targets/all_targets and the gamma tags, in a throwaway Snakefile."""
+    snakefile = tmp_path / "Snakefile"
+    snakefile.write_text(
+        textwrap.dedent(
+            f"""
+            config["run_name"] = "probe"
+
+            include: {str(REPO / "workflow" / "rules" / "common.smk")!r}
+
+            assert RUN == "probe" and RESULTS == "results/probe"
+            assert gamma_tag("4/5") == "4-5"
+            assert gamma_tag("8/10") == "4-5"
+            assert gamma_tag("1") == "1-1"
+            assert gamma_from_tag("4-5") == "4/5"
+            assert gamma_from_tag("4", "5") == "4/5"
+            assert gamma_from_tag("1-1") == "1"
+            for bad in ["0.8", "4/0", "a/b", ""]:
+                try:
+                    gamma_tag(bad)
+                except ValueError:
+                    pass
+                else:
+                    raise AssertionError(f"gamma_tag accepted {{bad!r}}")
+
+            register_targets(f"{{RESULTS}}/a.txt")
+            register_targets([f"{{RESULTS}}/g_{{gamma_tag('8/10')}}.txt", [f"{{RESULTS}}/a.txt"]])
+            register_targets(lambda wildcards: [f"{{RESULTS}}/late.txt"])
+            assert all_targets() == [
+                "results/probe/a.txt", "results/probe/g_4-5.txt", "results/probe/late.txt"
+            ], all_targets()
+
+            rule all:
+                input: all_targets
+
+            rule gamma_file:
+                output: f"{{RESULTS}}/g_{{{{p}}}}-{{{{s}}}}.txt"
+                params: gamma=lambda wildcards: gamma_from_tag(wildcards.p, wildcards.s)
+                shell: "echo {{params.gamma}} > {{output}}"
+
+            rule plain_file:
+                output: f"{{RESULTS}}/{{{{name}}}}.txt"
+                wildcard_constraints: name="[a-z]+"
+                shell: "touch {{output}}"
+            """
+        )
+    )
+    completed = snakemake("--cores", "1", snakefile=snakefile, workdir=tmp_path)
+    assert completed.returncode == 0, output_of(completed)
+    results = tmp_path / "results" / "probe"
+    assert sorted(p.name for p in results.iterdir()) == ["a.txt", "g_4-5.txt", "late.txt"]
+    assert (results / "g_4-5.txt").read_text().strip() == "4/5"

@@ -1,0 +1,32 @@
+"""Running a rule twice with the same config and seed gives identical numbers."""
+
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from restitution.io import read_dataset
+
+REPO = Path(__file__).resolve().parents[1]
+pytestmark = pytest.mark.workflow
+
+
+def _run(workdir, *extra):
+    cmd = [sys.executable, "-m", "snakemake", "-s", str(REPO / "Snakefile"),
+           "--configfile", str(REPO / "config" / "smoke.yaml"), "--directory", str(workdir),
+           "--cores", "2", "--quiet", *extra, "results/smoke/pbeta/mc_4-5.nc"]  # fmt: skip
+    subprocess.run(cmd, check=True, capture_output=True, text=True, timeout=600)
+
+
+def test_rule_twice_identical(tmp_path):
+    target = tmp_path / "results/smoke/pbeta/mc_4-5.nc"
+    _run(tmp_path)
+    first = read_dataset(target)
+    _run(tmp_path, "--forcerun", "pbeta_mc")
+    second = read_dataset(target)
+    assert first.attrs["seed"] == second.attrs["seed"]
+    for name in first.data_vars:
+        np.testing.assert_array_equal(first[name].values, second[name].values, err_msg=name)
+    assert first.mean_epsilon.notnull().all()

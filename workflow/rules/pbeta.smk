@@ -1,0 +1,111 @@
+# Ch. 2: the two-rod collision. Monte-Carlo histograms of p_beta(epsilon) from the
+# memory equation (2.18), one example trajectory (Fig. 2.1), and the solver's
+# cost-vs-error benchmark.
+
+PBETA = config["pbeta"]
+PBETA_TAGS = [gamma_tag(g) for g in PBETA["gammas"]]
+# Fig. 2.2a is drawn for every gamma except 1, whose p_beta is a delta (eq. 2.38).
+PBETA_FIG_TAGS = [t for t in PBETA_TAGS if t != "1-1"]
+
+
+def figure_pair(stem):
+    return [f"{RESULTS}/figures/{stem}.png", f"{RESULTS}/figures/{stem}.pdf"]
+
+
+rule pbeta_mc:
+    """Histograms of epsilon over the beta grid for one gamma = p/s."""
+    output:
+        f"{RESULTS}/pbeta/mc_{{p}}-{{s}}.nc",
+    log:
+        f"{RESULTS}/logs/pbeta_mc_{{p}}-{{s}}.log",
+    params:
+        gamma=lambda wc: gamma_from_tag(wc.p, wc.s),
+    threads: 2
+    resources:
+        mem_mb=2000,
+        runtime=120,
+    script:
+        "../scripts/pbeta_mc.py"
+
+
+rule pbeta_trajectory:
+    """One collision's w(tau), q(tau) and memory terms (Fig. 2.1)."""
+    output:
+        f"{RESULTS}/pbeta/trajectory.nc",
+    log:
+        f"{RESULTS}/logs/pbeta_trajectory.log",
+    threads: 1
+    resources:
+        mem_mb=500,
+        runtime=5,
+    script:
+        "../scripts/pbeta_trajectory.py"
+
+
+rule pbeta_bench_exact:
+    """Cost (samples/s per core) and bias of <eps> against a fine reference, per resolution."""
+    output:
+        f"{RESULTS}/benchmarks/exact.nc",
+    log:
+        f"{RESULTS}/logs/pbeta_bench_exact.log",
+    threads: 1  # measures single-core throughput
+    resources:
+        mem_mb=2000,
+        runtime=60,
+    script:
+        "../scripts/pbeta_bench_exact.py"
+
+
+rule fig_2_1:
+    input:
+        f"{RESULTS}/pbeta/trajectory.nc",
+    output:
+        report(figure_pair("fig_2_1")[0], caption="../report/fig_2_1.rst", category="Ch. 2"),
+        figure_pair("fig_2_1")[1],
+    log:
+        f"{RESULTS}/logs/fig_2_1.log",
+    threads: 1
+    script:
+        "../scripts/fig_2_1.py"
+
+
+rule fig_2_2a:
+    input:
+        f"{RESULTS}/pbeta/mc_{{p}}-{{s}}.nc",
+    output:
+        report(
+            f"{RESULTS}/figures/fig_2_2a_{{p}}-{{s}}.png",
+            caption="../report/fig_2_2a.rst",
+            category="Ch. 2",
+        ),
+        f"{RESULTS}/figures/fig_2_2a_{{p}}-{{s}}.pdf",
+    log:
+        f"{RESULTS}/logs/fig_2_2a_{{p}}-{{s}}.log",
+    threads: 1
+    script:
+        "../scripts/fig_2_2a.py"
+
+
+rule fig_bench_exact:
+    input:
+        f"{RESULTS}/benchmarks/exact.nc",
+    output:
+        report(
+            figure_pair("bench_exact")[0],
+            caption="../report/bench_exact.rst",
+            category="Benchmarks",
+        ),
+        figure_pair("bench_exact")[1],
+    log:
+        f"{RESULTS}/logs/fig_bench_exact.log",
+    threads: 1
+    script:
+        "../scripts/fig_bench_exact.py"
+
+
+register_targets(
+    [f"{RESULTS}/pbeta/mc_{t}.nc" for t in PBETA_TAGS]
+    + figure_pair("fig_2_1")
+    + [f"{RESULTS}/figures/fig_2_2a_{t}.{ext}" for t in PBETA_FIG_TAGS for ext in ("png", "pdf")]
+    + figure_pair("bench_exact")
+)

@@ -1,0 +1,117 @@
+$schema: "https://json-schema.org/draft/2020-12/schema"
+title: restitution pipeline configuration
+description: >
+  Configuration of the reproduction of T. Aspelmeier (2000). Every key is
+  required and unknown keys are rejected at every level, so a misspelled key
+  stops the run before any job starts. A stage that needs new keys adds them
+  here together with its rules file.
+type: object
+additionalProperties: false
+required: [run_name, base_seed, pbeta]
+properties:
+  run_name:
+    type: string
+    pattern: "^[A-Za-z0-9_-]+$"
+    description: Name of the run; outputs go to results/<run_name>/.
+  base_seed:
+    type: integer
+    minimum: 0
+    description: >
+      Base seed of all random streams. Each job derives its own stream from it
+      and the job's name (restitution.seeds.job_seed_sequence).
+  pbeta:
+    type: object
+    description: "Ch. 2: Monte-Carlo distribution p_beta(epsilon) of the coefficient of restitution."
+    additionalProperties: false
+    required: [gammas, beta, samples_per_beta, resolution, bins, trajectory, benchmark]
+    properties:
+      gammas:
+        type: array
+        minItems: 1
+        uniqueItems: true
+        items:
+          type: string
+          pattern: "^[0-9]+(/[0-9]+)?$"
+        description: Length ratios gamma = l1/l2 = p/s of the two rods, as strings "p/s" or "p".
+      beta:
+        type: object
+        description: Grid of beta = E_tr / T_B (dimensionless) at which histograms are taken.
+        additionalProperties: false
+        required: [min, max, count]
+        properties:
+          min:
+            type: number
+            exclusiveMinimum: 0
+            description: Smallest beta.
+          max:
+            type: number
+            exclusiveMinimum: 0
+            description: Largest beta.
+          count:
+            type: integer
+            minimum: 1
+            description: Number of beta values from min to max.
+      samples_per_beta:
+        type: integer
+        minimum: 1
+        description: Number of independent bath realisations (collisions) per beta value.
+      resolution:
+        type: [integer, "null"]
+        minimum: 1
+        description: >
+          Grid points per unit time for solving the memory equation (2.18);
+          null lets the solver choose.
+      bins:
+        type: integer
+        minimum: 2
+        description: Number of histogram bins in epsilon.
+      trajectory:
+        type: object
+        description: A single example collision whose trajectory is stored for plotting.
+        additionalProperties: false
+        required: [gamma, beta, resolution]
+        properties:
+          gamma:
+            type: string
+            pattern: "^[0-9]+(/[0-9]+)?$"
+            description: Length ratio p/s of the example collision.
+          beta:
+            type: number
+            exclusiveMinimum: 0
+            description: beta = E_tr / T_B of the example collision.
+          resolution:
+            type: integer
+            minimum: 1
+            description: Grid points per unit time for the example trajectory.
+      benchmark:
+        type: object
+        description: Cost and discretisation error of the memory-equation solver.
+        additionalProperties: false
+        required: [gamma, betas, resolutions, samples, reference_resolution]
+        properties:
+          gamma:
+            type: string
+            pattern: "^[0-9]+(/[0-9]+)?$"
+            description: Length ratio p/s at which the solver is benchmarked.
+          betas:
+            type: array
+            minItems: 1
+            items:
+              type: number
+              exclusiveMinimum: 0
+            description: beta values at which the solver is benchmarked.
+          resolutions:
+            type: array
+            minItems: 1
+            items:
+              type: integer
+              minimum: 1
+            description: Grid points per unit time to benchmark.
+          samples:
+            type: integer
+            minimum: 1
+            description: Bath realisations per (beta, resolution) point.
+          reference_resolution:
+            type: integer
+            minimum: 1
+            description: Resolution of the reference solution the errors are measured against.
