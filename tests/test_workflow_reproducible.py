@@ -14,9 +14,10 @@ pytestmark = pytest.mark.workflow
 
 
 def _run(workdir, *extra):
-    cmd = [sys.executable, "-m", "snakemake", "-s", str(REPO / "Snakefile"),
-           "--configfile", str(REPO / "config" / "smoke.yaml"), "--directory", str(workdir),
-           "--cores", "2", "--quiet", *extra, "results/smoke/pbeta/mc_4-5.nc"]  # fmt: skip
+    # The target goes first: --quiet and --forcerun take optional/multiple values.
+    cmd = [sys.executable, "-m", "snakemake", "results/smoke/pbeta/mc_4-5.nc",
+           "-s", str(REPO / "Snakefile"), "--configfile", str(REPO / "config" / "smoke.yaml"),
+           "--directory", str(workdir), "--cores", "2", "--quiet", "all", *extra]  # fmt: skip
     subprocess.run(cmd, check=True, capture_output=True, text=True, timeout=600)
 
 
@@ -24,7 +25,9 @@ def test_rule_twice_identical(tmp_path):
     target = tmp_path / "results/smoke/pbeta/mc_4-5.nc"
     _run(tmp_path)
     first = read_dataset(target)
+    written = target.stat().st_mtime_ns
     _run(tmp_path, "--forcerun", "pbeta_mc")
+    assert target.stat().st_mtime_ns != written  # the rule really ran again
     second = read_dataset(target)
     assert first.attrs["seed"] == second.attrs["seed"]
     for name in first.data_vars:
