@@ -33,11 +33,12 @@ sec. 2.2 to rounding: ε = γ for q ≡ 0, ε ≡ 1 for γ = 1, ξ ≤ ε ≤ 1/
 
 Accuracy. The running maximum of a Brownian path sampled on a grid is biased
 low by O(√(Δτ/β)); in ε these errors largely cancel (the memory terms are
-biased the same way) and the bias of ⟨ε⟩ is measured in ``benchmarks/``. As
-β → 0 the path rises by p + s within a time ~(p + s)²β around the maximum of
-q, so the grid must resolve Δτ ≪ β or the records collapse onto one point and
-produce a spurious spike at ε = 1/ξ; :func:`default_resolution` scales the
-grid with 1/β there.
+biased the same way): for γ = 4/5 the bias of ⟨ε⟩ falls roughly like
+r^−0.9 with the resolution r, to about −4e-4 at r = 800 (``benchmarks/``,
+README). As β → 0 the path rises by p + s within a time ~(p + s)²β around the
+maximum of q; when the chosen start is the grid maximum itself the plateau of
+w is zero and ε = 1/ξ exactly, an artefact of mass ≈ 0.2 √(Δτ/β).
+:func:`default_resolution` therefore ties Δτ to β at small β (Δτ = β/10).
 """
 
 from __future__ import annotations
@@ -61,11 +62,10 @@ __all__ = [
     "solve_from_noise",
 ]
 
-#: Resolution (grid points per unit τ) used at β ≥ ``_BETA_CROSSOVER``.
-BASE_RESOLUTION = 2000
+#: Resolution (grid points per unit τ) used at β ≥ STEPS_PER_BETA / BASE_RESOLUTION.
+BASE_RESOLUTION = 800
 #: Below this β the grid spacing is tied to β: Δτ = β / ``STEPS_PER_BETA``.
 STEPS_PER_BETA = 10.0
-_BETA_CROSSOVER = STEPS_PER_BETA / BASE_RESOLUTION
 #: Normal variates per chunk of samples (bounds the memory of one chunk: 16 MiB).
 _CHUNK_NORMALS = 1 << 21
 _MAX_CHUNK_SAMPLES = 1024
@@ -110,7 +110,7 @@ class GridSpec:
 def default_resolution(gamma, beta) -> int:
     """Grid resolution (points per unit τ) that :func:`sample_exact` uses by default.
 
-    ``BASE_RESOLUTION`` points per unit τ for β ≥ 0.005, and Δτ = β/10 below,
+    ``BASE_RESOLUTION`` points per unit τ for β ≥ 0.0125, and Δτ = β/10 below,
     rounded up to a multiple of p s (so that every memory shift is on the
     grid). The bias of ⟨ε⟩ this gives is measured in ``benchmarks/`` and
     documented in the README.
