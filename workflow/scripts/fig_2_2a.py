@@ -37,4 +37,8 @@ ax2.set_xlabel(r"$\epsilon$")
 ax2.set_ylabel(r"$\beta=E_{tr}/T_B$")
 ax2.legend(loc="upper right", fontsize=8)
 fig.colorbar(mesh, ax=ax2, label=r"$p_\beta(\epsilon)$")
+# Show the occupied part of [xi, 1/xi]: at beta >= 0.1 the tail stops far below 1/xi.
+right = min(float(ds.epsilon_edges[-1]), 1.1 * float(ds.max_epsilon.max()))
+for ax in (ax1, ax2):
+    ax.set_xlim(float(ds.epsilon_edges[0]), right)
 save_figure(fig, snakemake.output[0])  # noqa: F821
