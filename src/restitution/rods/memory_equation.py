@@ -290,6 +290,11 @@ def _seed_children(seed, n_children):
     ]
 
 
+def _chunk_size(grid):
+    """Collisions per random stream: fixed by the grid, so results never depend on n or threads."""
+    return max(1, min(_MAX_CHUNK_SAMPLES, _CHUNK_NORMALS // (grid.n_short + grid.n_long)))
+
+
 def _draw_noise(rng, n, grid):
     """Standard normals for both bridges and the uniform start phase of n collisions."""
     z_short = rng.standard_normal((n, grid.n_short))
@@ -391,7 +396,7 @@ def sample_exact(gamma, beta, n, *, seed, resolution=None, beta_long=None, threa
     if resolution is None:
         resolution = default_resolution(ratio, min(beta, beta_long))
     grid = grid_spec(ratio, resolution)
-    chunk = max(1, min(_MAX_CHUNK_SAMPLES, _CHUNK_NORMALS // (grid.n_short + grid.n_long)))
+    chunk = _chunk_size(grid)
     n_chunks = -(-n // chunk)
     children = _seed_children(seed, n_chunks)
     out = np.empty(n)
@@ -446,7 +451,7 @@ def collision_trajectory(gamma, beta, *, seed, resolution=None, beta_long=None):
     if resolution is None:
         resolution = default_resolution(ratio, min(beta, beta_long))
     grid = grid_spec(ratio, resolution)
-    chunk = max(1, min(_MAX_CHUNK_SAMPLES, _CHUNK_NORMALS // (grid.n_short + grid.n_long)))
+    chunk = _chunk_size(grid)
     rng = np.random.Generator(np.random.PCG64(_seed_children(seed, 1)[0]))
     z_short, z_long, u = _draw_noise(rng, chunk, grid)
     n = grid.n_window
