@@ -290,6 +290,17 @@ def _seed_children(seed, n_children):
     ]
 
 
+def _setup(gamma, beta, beta_long, resolution):
+    """Validate the physical arguments; return the grid and the bridges' step deviations."""
+    ratio = parse_gamma(gamma)
+    beta = _check_beta(beta)
+    beta_long = beta if beta_long is None else _check_beta(beta_long)
+    if resolution is None:
+        resolution = default_resolution(ratio, min(beta, beta_long))
+    grid = grid_spec(ratio, resolution)
+    return grid, bridge_step_sd(grid.step, beta), bridge_step_sd(grid.step, beta_long)
+
+
 def _chunk_size(grid):
     """Collisions per random stream: fixed by the grid, so results never depend on n or threads."""
     return max(1, min(_MAX_CHUNK_SAMPLES, _CHUNK_NORMALS // (grid.n_short + grid.n_long)))
@@ -326,9 +337,7 @@ def solve_from_noise(gamma, beta, z_short, z_long, u, *, resolution, beta_long=N
     numpy.ndarray, shape (n,)
         ε per collision.
     """
-    grid = grid_spec(gamma, resolution)
-    beta = _check_beta(beta)
-    beta_long = beta if beta_long is None else _check_beta(beta_long)
+    grid, sd_short, sd_long = _setup(gamma, beta, beta_long, resolution)
     z_short = np.ascontiguousarray(z_short, dtype=float)
     z_long = np.ascontiguousarray(z_long, dtype=float)
     u = np.ascontiguousarray(u, dtype=float)
@@ -339,9 +348,8 @@ def solve_from_noise(gamma, beta, z_short, z_long, u, *, resolution, beta_long=N
         )
     out = np.empty(z_short.shape[0])
     _solve_batch(
-        z_short, z_long, u,
-        bridge_step_sd(grid.step, beta), bridge_step_sd(grid.step, beta_long),
-        grid.step, float(grid.ratio.period), grid.n_window, out,
+        z_short, z_long, u, sd_short, sd_long, grid.step, float(grid.ratio.period),
+        grid.n_window, out,
     )  # fmt: skip
     return out
 
@@ -393,15 +401,11 @@ def sample_exact(gamma, beta, n, *, seed, resolution=None, beta_long=None, threa
         # Cold baths: q ≡ 0 and the collision is deterministic, ε = γ (sec. 2.2.2).
         _seed_children(seed, 1)  # validate the seed all the same
         return np.full(n, ratio.gamma)
-    if resolution is None:
-        resolution = default_resolution(ratio, min(beta, beta_long))
-    grid = grid_spec(ratio, resolution)
+    grid, sd_short, sd_long = _setup(ratio, beta, beta_long, resolution)
     chunk = _chunk_size(grid)
     n_chunks = -(-n // chunk)
     children = _seed_children(seed, n_chunks)
     out = np.empty(n)
-    sd_short = bridge_step_sd(grid.step, beta)
-    sd_long = bridge_step_sd(grid.step, beta_long)
     period = float(ratio.period)
 
     def run(i):
@@ -445,12 +449,8 @@ def collision_trajectory(gamma, beta, *, seed, resolution=None, beta_long=None):
         (Σ_ν w(τ − νΓ_i) for i = 1, 2; NaN after the window), ``tau_star`` (absolute start of
         contact on the noise's grid), ``epsilon``, ``resolution``.
     """
-    ratio = parse_gamma(gamma)
-    beta = _check_beta(beta)
-    beta_long = beta if beta_long is None else _check_beta(beta_long)
-    if resolution is None:
-        resolution = default_resolution(ratio, min(beta, beta_long))
-    grid = grid_spec(ratio, resolution)
+    grid, sd_short, sd_long = _setup(gamma, beta, beta_long, resolution)
+    ratio = grid.ratio
     chunk = _chunk_size(grid)
     rng = np.random.Generator(np.random.PCG64(_seed_children(seed, 1)[0]))
     z_short, z_long, u = _draw_noise(rng, chunk, grid)
@@ -458,8 +458,7 @@ def collision_trajectory(gamma, beta, *, seed, resolution=None, beta_long=None):
     q_short, q_long, free = np.empty(grid.n_short), np.empty(grid.n_long), np.empty(n)
     w, m_short, m_long = np.empty(n + 1), np.empty(n + 1), np.empty(n + 1)
     eps, start = _solve_one(
-        z_short[0], z_long[0], u[0],
-        bridge_step_sd(grid.step, beta), bridge_step_sd(grid.step, beta_long),
+        z_short[0], z_long[0], u[0], sd_short, sd_long,
         grid.step, float(ratio.period), q_short, q_long, free, w, m_short, m_long,
     )  # fmt: skip
     # Extend to a quarter period before and after the window: before contact
