@@ -93,14 +93,29 @@ def test_low_temperature_limit():
 
 
 def test_high_temperature_limit_uniform():
-    """β → 0: ε is uniform on [ξ, 1/ξ] (App. A.4). KS test, 1000 samples, β = 1e-4.
+    """β → 0: ε is uniform on [ξ, 1/ξ] (App. A.4). KS test at β = 1e-5, 1000 samples.
 
-    The limit needs (p + s)² β ≪ 1; at β = 1e-3 the γ = 4/5 distribution is still
-    measurably non-uniform at every resolution (see the README).
+    The limit needs (p + s)² β ≪ 1: at β = 1e-3 (and still at 1e-4, near 1/ξ) the
+    γ = 4/5 distribution is measurably non-uniform at every resolution (README).
+    The grid also leaves an atom at ε = 1/ξ (starts at the grid maximum, zero
+    plateau) of mass ∝ √(Δτ/β), which takes its weight from just below 1/ξ; so the
+    KS test is on ε < 1/ξ − 1, and the atom is bounded here and shown to shrink below.
     """
     xi = 1 / 8
-    eps = sample_exact("4/5", 1e-4, 1000, seed=8, resolution=20000)
-    assert stats.kstest(eps, stats.uniform(loc=xi, scale=1 / xi - xi).cdf).pvalue > 1e-3
+    eps = sample_exact("4/5", 1e-5, 1000, seed=8, resolution=100000)
+    body = eps[eps < 1 / xi - 1]
+    assert body.size > 0.75 * eps.size  # (7 − ξ)/(8 − ξ) = 0.87 of a uniform law
+    assert stats.kstest(body, stats.uniform(loc=xi, scale=1 / xi - 1 - xi).cdf).pvalue > 1e-3
+    assert np.mean(eps > 1 / xi - 1e-9) < 0.1
+
+
+def test_low_beta_grid_atom_shrinks_with_resolution():
+    """The atom at ε = 1/ξ is a grid artefact: its mass falls like √(Δτ/β)."""
+    coarse = sample_exact("1/2", 1e-3, 2000, seed=11, resolution=2000)
+    fine = sample_exact("1/2", 1e-3, 2000, seed=11, resolution=32000)
+    atom_coarse, atom_fine = np.mean(coarse > 2 - 1e-9), np.mean(fine > 2 - 1e-9)
+    assert atom_coarse > 0.1  # ≈ 0.2 √(Δτ/β) = 0.14 at Δτ/β = 0.5
+    assert atom_fine < 0.5 * atom_coarse  # √16 = 4 expected; counting error ~15 %
 
 
 def test_detailed_balance():
@@ -178,3 +193,51 @@ def test_gamma_forms_agree():
     ref = sample_exact("4/5", 1.0, 10, seed=1, resolution=100)
     for g in (Fraction(4, 5), (4, 5), "8/10", Fraction(8, 10)):
         assert np.array_equal(sample_exact(g, 1.0, 10, seed=1, resolution=100), ref)
+
+
+@pytest.mark.parametrize(
+    ("gamma", "beta", "beta_long", "resolution"),
+    [("4/5", 0.1, None, 400), ("4/5", 3.0, None, 400), ("4/5", 100.0, 0.5, 800),
+     ("1/2", 1.0, None, 200), ("2/3", 30.0, None, 300), ("1", 1.0, None, 100)],
+)  # fmt: skip
+def test_refined_scheme_is_the_fine_grid_solution(gamma, beta, beta_long, resolution):
+    """The two-level scheme returns, bit for bit, the plain fine-grid solution of its
+    own fine path (its coarse noise with every phase cell interpolated)."""
+    from restitution.rods.memory_equation import _RefinedSolver, _setup, _solve_bridges
+    from restitution.rods.refinement import fill_all_phase_cells
+
+    grid, sd_short, sd_long = _setup(gamma, beta, beta_long, resolution)
+    solver = _RefinedSolver(grid, sd_short, sd_long)
+    assert solver.factor > 1
+    noise = solver.draw(np.random.default_rng(17), 60)
+    refined = solver.solve(noise, 60)
+    z_short, z_long, u, keys = noise
+    n = grid.n_window
+    work = np.empty(n), np.empty(n + 1), np.empty(n + 1), np.empty(n + 1)
+    for i in range(60):
+        q_short = fill_all_phase_cells(z_short[i], int(keys[i]), solver.factor, sd_short, 0)
+        q_long = fill_all_phase_cells(z_long[i], int(keys[i]), solver.factor, sd_long, 1)
+        fine, _ = _solve_bridges(q_short, q_long, u[i], grid.step, float(grid.ratio.period), *work)
+        assert refined[i] == fine, i
+
+
+def test_counter_normal_is_standard_normal():
+    import numba
+
+    from restitution.rods.refinement import counter_normal
+
+    @numba.njit
+    def draw(n):
+        out = np.empty(n)
+        for j in range(n):
+            out[j] = counter_normal(np.uint64(j) * np.uint64(0x9E3779B97F4A7C15))
+        return out
+
+    z = draw(200000)
+    assert stats.kstest(z, "norm").pvalue > 1e-3
+    assert abs(z.mean()) < 5 / np.sqrt(z.size)
+    assert abs(z.var() - 1) < 5 * np.sqrt(2 / z.size)
+    # The ziggurat's tail branch (|z| > 3.44) is exercised and right in mass.
+    tail = np.mean(np.abs(z) > 3.442620)
+    expected = 2 * stats.norm.sf(3.442620)
+    assert abs(tail - expected) < 5 * np.sqrt(expected / z.size)

@@ -50,11 +50,13 @@ from concurrent.futures import ThreadPoolExecutor
 import numba
 import numpy as np
 
+from . import refinement
 from .bridges import bridge_step_sd, periodic_bridge
 from .ratios import LengthRatio, parse_gamma
 
 __all__ = [
     "GridSpec",
+    "coarse_grid",
     "collision_trajectory",
     "default_resolution",
     "grid_spec",
@@ -66,6 +68,10 @@ __all__ = [
 BASE_RESOLUTION = 800
 #: Below this β the grid spacing is tied to β: Δτ = β / ``STEPS_PER_BETA``.
 STEPS_PER_BETA = 10.0
+#: Target coarse resolution of the refined scheme (grid points per unit τ).
+COARSE_RESOLUTION = 20
+#: Probability per coarse cell that the refined scheme skips a change of w.
+REFINEMENT_TOLERANCE = 1e-10
 #: Normal variates per chunk of samples (bounds the memory of one chunk: 16 MiB).
 _CHUNK_NORMALS = 1 << 21
 _MAX_CHUNK_SAMPLES = 1024
@@ -168,40 +174,42 @@ def _check_n(n) -> int:
 
 @numba.njit(cache=True, nogil=True)
 def _free_approach(q_short, q_long, step, out):
-    """F_j = j Δτ + q₁(jΔτ) + q₂(jΔτ) over one period p + s (the free approach)."""
+    """F_j = j Δτ + q₁(jΔτ) + q₂(jΔτ) over one period p + s; returns max F."""
     n_short = q_short.shape[0]
     n_long = q_long.shape[0]
+    i1 = 0
+    i2 = 0
+    top = -np.inf
     for j in range(out.shape[0]):
-        out[j] = j * step + q_short[j % n_short] + q_long[j % n_long]
+        f = j * step + q_short[i1] + q_long[i2]
+        out[j] = f
+        if f > top:
+            top = f
+        # Wrapping counters instead of j % n: integer division dominates otherwise.
+        i1 += 1
+        if i1 == n_short:
+            i1 = 0
+        i2 += 1
+        if i2 == n_long:
+            i2 = 0
+    return top
 
 
 @numba.njit(cache=True, nogil=True)
-def _contact_start(free, period, u):
-    """Grid index of the start of contact for a level uniform modulo the period.
+def _contact_start(free, top, period, u):
+    """Grid index of the first passage of a level uniform modulo the period.
 
-    ``free`` holds F over one period; F_{j + n} = F_j + period. The running
-    maximum entering the period is max(F) − period (the previous period's
-    maximum), so one pass finds every record and its increment; the increments
-    add up to ``period``. The record whose cumulative increment first reaches
-    ``u · period`` is the first passage of the level.
+    ``free`` holds F over one period; F_{j + n} = F_j + period, so everything
+    before the period lies below max(F) − period and the level
+    L = max(F) − period + u · period is first reached inside it. That first
+    grid point is a record of F, chosen with probability proportional to its
+    record increment, as the first passage of a uniform level must be.
     """
-    n = free.shape[0]
-    top = free[0]
-    for j in range(1, n):
-        if free[j] > top:
-            top = free[j]
-    running = top - period
-    target = u * period
-    cumulative = 0.0
-    last_record = 0
-    for j in range(n):
-        if free[j] > running:
-            cumulative += free[j] - running
-            running = free[j]
-            last_record = j
-            if cumulative >= target:
-                return j
-    return last_record  # u * period rounded above the sum of increments
+    level = (top - period) + u * period
+    for j in range(free.shape[0]):
+        if free[j] >= level:
+            return j
+    return 0  # unreachable: max(F) >= level
 
 
 @numba.njit(cache=True, nogil=True)
@@ -212,30 +220,57 @@ def _solve_window(free, start, period, n_short, n_long, w, memory_short, memory_
     receive w and the two memory sums Σ_ν w(τ − νΓ_i) at τ = τ* + k Δτ. The
     approach relative to contact is g_k = F_{start+k} − F_start (+ period on
     wrap-around), computed as (F_i − F_start) + period so that g_n = period
-    exactly.
+    exactly. The loop is split where the memory terms switch on, so that the
+    hot loop has no branches but the running maximum.
     """
     n = free.shape[0]
     f0 = free[start]
+    split = n - start
+    for k in range(split):
+        w[k] = free[start + k] - f0  # w holds g until overwritten below
+    for k in range(split, n + 1):
+        w[k] = (free[start + k - n] - f0) + period
+    running = 0.0
     w[0] = 0.0
     memory_short[0] = 0.0
     memory_long[0] = 0.0
-    for k in range(1, n + 1):
-        i = start + k
-        if i >= n:
-            g = (free[i - n] - f0) + period
-        else:
-            g = free[i] - f0
-        m1 = 0.0
-        if k >= n_short:
-            m1 = memory_short[k - n_short] + w[k - n_short]
-        m2 = 0.0
-        if k >= n_long:
-            m2 = memory_long[k - n_long] + w[k - n_long]
+    first = min(n_short, n_long, n + 1)
+    for k in range(1, first):
+        memory_short[k] = 0.0
+        memory_long[k] = 0.0
+        if w[k] > running:
+            running = w[k]
+        w[k] = running
+    second = min(n_long, n + 1)
+    for k in range(first, second):
+        m1 = memory_short[k - n_short] + w[k - n_short]
+        memory_short[k] = m1
+        memory_long[k] = 0.0
+        h = w[k] - m1
+        if h > running:
+            running = h
+        w[k] = running
+    for k in range(second, n + 1):
+        m1 = memory_short[k - n_short] + w[k - n_short]
+        m2 = memory_long[k - n_long] + w[k - n_long]
         memory_short[k] = m1
         memory_long[k] = m2
-        h = g - m1 - m2
-        w[k] = h if h > w[k - 1] else w[k - 1]
+        h = w[k] - m1 - m2
+        if h > running:
+            running = h
+        w[k] = running
     return w[n] - 1.0
+
+
+@numba.njit(cache=True, nogil=True)
+def _solve_bridges(q_short, q_long, u, grid_step, period, free, w, memory_short, memory_long):
+    """ε from given bridge values q₁, q₂ on the fine grid (the plain-grid solver)."""
+    top = _free_approach(q_short, q_long, grid_step, free)
+    start = _contact_start(free, top, period, u)
+    eps = _solve_window(
+        free, start, period, q_short.shape[0], q_long.shape[0], w, memory_short, memory_long
+    )
+    return eps, start
 
 
 @numba.njit(cache=True, nogil=True)
@@ -243,12 +278,8 @@ def _solve_one(z_short, z_long, u, sd_short, sd_long, grid_step, period, q_short
                w, memory_short, memory_long):  # fmt: skip
     periodic_bridge(z_short, sd_short, q_short)
     periodic_bridge(z_long, sd_long, q_long)
-    _free_approach(q_short, q_long, grid_step, free)
-    start = _contact_start(free, period, u)
-    eps = _solve_window(
-        free, start, period, q_short.shape[0], q_long.shape[0], w, memory_short, memory_long
-    )
-    return eps, start
+    return _solve_bridges(q_short, q_long, u, grid_step, period, free, w, memory_short,
+                          memory_long)  # fmt: skip
 
 
 @numba.njit(cache=True, nogil=True)
@@ -354,7 +385,8 @@ def solve_from_noise(gamma, beta, z_short, z_long, u, *, resolution, beta_long=N
     return out
 
 
-def sample_exact(gamma, beta, n, *, seed, resolution=None, beta_long=None, threads=None):
+def sample_exact(gamma, beta, n, *, seed, resolution=None, beta_long=None, threads=None,
+                 scheme="refined"):  # fmt: skip
     """Draw coefficients of restitution by solving the memory equation.
 
     Solves eq. (2.18) of the thesis for ``n`` independent realisations of the
@@ -375,12 +407,22 @@ def sample_exact(gamma, beta, n, *, seed, resolution=None, beta_long=None, threa
         ``threads`` and the first m of n samples equal those of a call with n = m.
     resolution : int, optional
         Grid points per unit τ, a multiple of p s; default
-        :func:`default_resolution` (β-dependent).
+        :func:`default_resolution` (β-dependent). This fixes the accuracy:
+        both schemes solve (2.18) on this grid.
     beta_long : float, optional
         E_tr / T_B⁽²⁾ for the longer rod when the two bath temperatures
         differ (the gas' "exact" rule); default ``beta``.
     threads : int, optional
         Worker threads (default ``numba.get_num_threads()``).
+    scheme : {"refined", "grid"}
+        ``"refined"`` (default) solves on a coarse grid and refines to
+        ``resolution`` only in cells where w can change
+        (:mod:`.refinement`); it returns the fine-grid solution of its fine
+        path, sample by sample, except with probability ≤ 1e-10 per cell.
+        ``"grid"`` evaluates every fine step (and is what
+        :func:`collision_trajectory` shows). The two draw their noise
+        differently, so the same seed gives different (equally distributed)
+        samples.
 
     Returns
     -------
@@ -391,35 +433,31 @@ def sample_exact(gamma, beta, n, *, seed, resolution=None, beta_long=None, threa
     ------
     ValueError
         For γ not a ratio p/s of positive integers with p ≤ s, β ≤ 0 or NaN,
-        n < 1, or a resolution that is not a multiple of p s.
+        n < 1, a resolution that is not a multiple of p s, or an unknown scheme.
     """
     ratio = parse_gamma(gamma)
     beta = _check_beta(beta)
     beta_long = beta if beta_long is None else _check_beta(beta_long)
     n = _check_n(n)
+    if scheme not in _SOLVERS:
+        raise ValueError(f"scheme must be one of {sorted(_SOLVERS)} (got {scheme!r})")
     if math.isinf(beta) and math.isinf(beta_long):
         # Cold baths: q ≡ 0 and the collision is deterministic, ε = γ (sec. 2.2.2).
         _seed_children(seed, 1)  # validate the seed all the same
         return np.full(n, ratio.gamma)
     grid, sd_short, sd_long = _setup(ratio, beta, beta_long, resolution)
-    chunk = _chunk_size(grid)
+    solver = _SOLVERS[scheme](grid, sd_short, sd_long)
+    chunk = solver.chunk
     n_chunks = -(-n // chunk)
     children = _seed_children(seed, n_chunks)
     out = np.empty(n)
-    period = float(ratio.period)
 
     def run(i):
         lo, hi = i * chunk, min(n, (i + 1) * chunk)
         rng = np.random.Generator(np.random.PCG64(children[i]))
-        z_short, z_long, u = _draw_noise(rng, chunk, grid)
         # Always draw a full chunk so the stream of chunk i is the same for every n.
-        buf = np.empty(chunk)
-        m = hi - lo
-        _solve_batch(
-            z_short[:m], z_long[:m], u[:m], sd_short, sd_long, grid.step, period,
-            grid.n_window, buf[:m],
-        )  # fmt: skip
-        out[lo:hi] = buf[:m]
+        noise = solver.draw(rng, chunk)
+        out[lo:hi] = solver.solve(noise, hi - lo)
 
     threads = numba.get_num_threads() if threads is None else int(threads)
     if threads <= 1 or n_chunks == 1:
@@ -429,6 +467,80 @@ def sample_exact(gamma, beta, n, *, seed, resolution=None, beta_long=None, threa
         with ThreadPoolExecutor(max_workers=threads) as pool:
             list(pool.map(run, range(n_chunks)))
     return out
+
+
+class _GridSolver:
+    """Every fine step (the plain grid); noise: fine normals and the start phase."""
+
+    def __init__(self, grid, sd_short, sd_long):
+        self.grid, self.sd_short, self.sd_long = grid, sd_short, sd_long
+        self.chunk = _chunk_size(grid)
+
+    def draw(self, rng, n):
+        return _draw_noise(rng, n, self.grid)
+
+    def solve(self, noise, m):
+        z_short, z_long, u = noise
+        out = np.empty(m)
+        _solve_batch(
+            z_short[:m], z_long[:m], u[:m], self.sd_short, self.sd_long, self.grid.step,
+            float(self.grid.ratio.period), self.grid.n_window, out,
+        )  # fmt: skip
+        return out
+
+
+class _RefinedSolver:
+    """Coarse grid, refined where w can change; noise: coarse normals, phase, fill keys."""
+
+    def __init__(self, grid, sd_short, sd_long):
+        self.grid, self.sd_short, self.sd_long = grid, sd_short, sd_long
+        self.coarse = coarse_grid(grid)
+        self.factor = grid.steps_per_slab // self.coarse.steps_per_slab
+        c = self.coarse
+        self.chunk = max(1, min(_MAX_CHUNK_SAMPLES, _CHUNK_NORMALS // (c.n_short + c.n_long)))
+        # The bridge-maximum bound (module refinement): refine a cell unless
+        # P(max > level) ≤ tolerance, i.e. unless (L − a)(L − b) ≥ crit.
+        variance_rate = (sd_short**2 + sd_long**2) / grid.step
+        self.crit = -math.log(REFINEMENT_TOLERANCE) * variance_rate * c.step / 2
+        self.bridge_factor = refinement.bridge_factors(self.factor)
+
+    def draw(self, rng, n):
+        c = self.coarse
+        z_short = rng.standard_normal((n, c.n_short))
+        z_long = rng.standard_normal((n, c.n_long))
+        u = rng.random(n)
+        keys = rng.bit_generator.random_raw(n).astype(np.uint64)
+        return z_short, z_long, u, keys
+
+    def solve(self, noise, m):
+        z_short, z_long, u, keys = noise
+        out = np.empty(m)
+        cells = np.empty(m, dtype=np.int64)
+        c = self.coarse
+        refinement._solve_refined_batch(
+            z_short[:m], z_long[:m], u[:m], keys[:m], self.sd_short, self.sd_long,
+            self.grid.step, self.factor, float(self.grid.ratio.period), self.crit,
+            self.bridge_factor, refinement._work_arrays(c.n_short, c.n_long, self.factor),
+            out, cells,
+        )  # fmt: skip
+        return out
+
+
+_SOLVERS = {"grid": _GridSolver, "refined": _RefinedSolver}
+
+
+def coarse_grid(grid) -> GridSpec:
+    """The coarse grid of the refined scheme: spacing near 1/``COARSE_RESOLUTION``.
+
+    Its steps per slab K_c divide the fine grid's K, so every coarse cell holds
+    a whole number of fine steps and the memory shifts stay on both grids.
+    """
+    unit = grid.ratio.p * grid.ratio.s
+    k_fine = grid.steps_per_slab
+    k_coarse = max(1, COARSE_RESOLUTION // unit)
+    while k_fine % k_coarse:
+        k_coarse -= 1
+    return GridSpec(grid.ratio, k_coarse)
 
 
 def collision_trajectory(gamma, beta, *, seed, resolution=None, beta_long=None):

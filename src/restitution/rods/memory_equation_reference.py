@@ -3,7 +3,7 @@
 It evaluates eq. (2.18) literally on the grid of :mod:`.memory_equation`:
 q(τ) is built from the same standard normals, the start of contact is the
 first passage of the level max(F) − (p+s) + u (p+s) by the free approach
-F(τ) = τ + q(τ), found by scanning two periods, and w is the maximum of the
+F(τ) = τ + q(τ), and w is the maximum of the
 bracket of (2.18) over all earlier grid times, with every memory term summed
 explicitly. It exists only to test the fast kernel sample by sample.
 """
@@ -28,18 +28,14 @@ def solve_reference(gamma, beta, z_short, z_long, u, *, resolution, beta_long=No
     q_short = periodic_bridge_reference(z_short, bridge_step_sd(grid.step, beta))
     q_long = periodic_bridge_reference(z_long, bridge_step_sd(grid.step, beta_long))
 
-    # Free approach over two periods: j = 0 … 2n − 1 (periodic q plus drift).
-    j = np.arange(2 * n)
+    # Free approach over one period; F_{j+n} = F_j + period.
+    j = np.arange(n)
     free = j * grid.step + q_short[j % grid.n_short] + q_long[j % grid.n_long]
-    # Level L uniform modulo the period, above everything before the second period.
-    level = free[:n].max() + u * period
-    # Records of F: values above all earlier ones; the first passage of L is the
-    # first record at or above L (the kernel uses the same convention).
-    running = np.maximum.accumulate(free)
-    is_record = np.concatenate([[True], free[1:] > running[:-1]])
-    records = np.flatnonzero(is_record[n:])
-    passages = np.flatnonzero(is_record[n:] & (free[n:] >= level))
-    start = passages[0] if passages.size else records[-1]
+    # Contact starts at the first passage of a level L uniform modulo the period.
+    # Everything before this period lies below max(F) − period, so with
+    # L = max(F) − period + u·period the first grid point at or above L is in it.
+    level = (free.max() - period) + u * period
+    start = int(np.flatnonzero(free >= level)[0])
 
     # g(t_k) = F(τ* + t_k) − F(τ*), k = 0 … n, using F_{j+n} = F_j + period.
     k = np.arange(n + 1)
