@@ -1,5 +1,9 @@
 """Cost against accuracy of the memory-equation solver (issue: speed and accuracy both count).
 
+Both schemes solve (2.18) on the same fine grid: the refined one returns the
+plain grid's solution of its fine path bit for bit (tested), so one bias per
+resolution serves both, and each gets its own cost.
+
 The discretisation bias of ⟨ε⟩ is tiny compared with the spread of ε, so it is
 measured with common random numbers: each collision's noise is drawn once at
 the reference resolution and aggregated to every coarser grid (the coarse
@@ -29,13 +33,14 @@ def aggregate_noise(z, factor):
     return z.reshape(n, m // factor, factor).sum(axis=2) / np.sqrt(factor)
 
 
-def _throughput(gamma, beta, resolution, *, seed, min_seconds=0.3, min_samples=64):
+def _throughput(gamma, beta, resolution, *, seed, scheme, min_seconds=0.3, min_samples=64):
     """Samples per second on one thread (noise generation included), after a warm-up."""
-    sample_exact(gamma, beta, 4, seed=seed, resolution=resolution, threads=1)  # compile/warm
+    kwargs = {"seed": seed, "resolution": resolution, "threads": 1, "scheme": scheme}
+    sample_exact(gamma, beta, 4, **kwargs)  # compile / warm up
     n = min_samples
     while True:
         t0 = time.perf_counter()
-        sample_exact(gamma, beta, n, seed=seed, resolution=resolution, threads=1)
+        sample_exact(gamma, beta, n, **kwargs)
         elapsed = time.perf_counter() - t0
         if elapsed >= min_seconds or n >= 1 << 20:
             return n / elapsed
@@ -75,7 +80,7 @@ def benchmark_exact(gamma, betas, resolutions, *, samples, reference_resolution,
     shape = (betas.size, resolutions.size)
     bias, bias_se = np.empty(shape), np.empty(shape)
     bias2, bias2_se = np.empty(shape), np.empty(shape)
-    rate = np.empty(shape)
+    rate, rate_grid = np.empty(shape), np.empty(shape)
     ref_mean, ref_mean_sq, ref_se = np.empty(betas.size), np.empty(betas.size), np.empty(betas.size)
     ref_rate = np.empty(betas.size)
     for b, (beta, seed) in enumerate(zip(betas, seeds, strict=True)):
@@ -106,8 +111,10 @@ def benchmark_exact(gamma, betas, resolutions, *, samples, reference_resolution,
             d, d2 = eps - eps_ref, eps**2 - eps_ref**2
             bias[b, r], bias_se[b, r] = d.mean(), d.std(ddof=1) / np.sqrt(d.size)
             bias2[b, r], bias2_se[b, r] = d2.mean(), d2.std(ddof=1) / np.sqrt(d2.size)
-            rate[b, r] = _throughput(ratio, beta, int(res), seed=seed)
-        ref_rate[b] = _throughput(ratio, beta, ref_grid.resolution, seed=seed, min_samples=4)
+            rate[b, r] = _throughput(ratio, beta, int(res), seed=seed, scheme="refined")
+            rate_grid[b, r] = _throughput(ratio, beta, int(res), seed=seed, scheme="grid")
+        ref_rate[b] = _throughput(ratio, beta, ref_grid.resolution, seed=seed, scheme="refined",
+                                  min_samples=4)  # fmt: skip
         if log is not None:
             log(f"beta={beta:.4g}: bias <eps> = {np.array2string(bias[b], precision=5)}, "
                 f"samples/s = {np.array2string(rate[b], precision=0)}")  # fmt: skip
@@ -124,7 +131,9 @@ def benchmark_exact(gamma, betas, resolutions, *, samples, reference_resolution,
             "stderr_bias_mean_epsilon_sq": (dims, bias2_se, {"units": "1", "long_name":
                 "standard error of bias_mean_epsilon_sq (paired samples)"}),
             "samples_per_second": (dims, rate, {"units": "1/s", "long_name":
-                "collisions solved per second on one thread, noise generation included"}),
+                "collisions per second on one thread, refined scheme (default), noise included"}),
+            "samples_per_second_grid": (dims, rate_grid, {"units": "1/s", "long_name":
+                "collisions per second on one thread, plain grid, noise included"}),
             "reference_mean_epsilon": (("beta",), ref_mean, {"units": "1", "long_name":
                 "<epsilon> at the reference resolution"}),
             "reference_stderr_mean_epsilon": (("beta",), ref_se, {"units": "1", "long_name":

@@ -39,6 +39,12 @@ README). As β → 0 the path rises by p + s within a time ~(p + s)²β around t
 maximum of q; when the chosen start is the grid maximum itself the plateau of
 w is zero and ε = 1/ξ exactly, an artefact of mass ≈ 0.2 √(Δτ/β).
 :func:`default_resolution` therefore ties Δτ to β at small β (Δτ = β/10).
+
+Cost. :func:`sample_exact` uses by default the two-level scheme of
+:mod:`.refinement`: a coarse grid (about 20 points per unit τ) refined to the
+requested resolution only in cells where w can change, which returns the same
+fine-grid solution (bit for bit, tested) at a fraction of the work;
+``scheme="grid"`` evaluates every fine step.
 """
 
 from __future__ import annotations
