@@ -75,12 +75,17 @@ def emit(name, expr):
     return "\n".join(lines) + "\n"
 
 
+TARGET = Path(__file__).resolve().parents[1] / "src/restitution/rods/_analytic_generated.py"
+
+
+def render():
+    """The text of the generated module."""
+    return HEADER + "\n" + "\n\n".join(emit(name, expr) for name, expr in exprs.items())
+
+
 def main():
-    body = "\n\n".join(emit(name, expr) for name, expr in exprs.items())
-    text = HEADER + "\n" + body
-    out = Path(__file__).resolve().parents[1] / "src/restitution/rods/_analytic_generated.py"
-    out.write_text(text)
-    print(f"wrote {out}")
+    TARGET.write_text(render())
+    print(f"wrote {TARGET}")
 
 
 if __name__ == "__main__":

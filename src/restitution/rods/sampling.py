@@ -3,8 +3,8 @@
 ε = D_β⁻¹(u) for uniform u (eq. 3.11). Two ways:
 
 * ``method="invert"``: solve D_β(ε) = u per draw by a safeguarded Newton
-  iteration on [ξ, 1/ξ] (the density is the derivative), to 1e-12 in ε;
-  exact, but ~20 evaluations of f̃ per draw.
+  iteration on [ξ, 1/ξ] (the density is the derivative), to |D − u| ≤ 1e-15
+  or a bracket of a few ulp; exact, but several evaluations of f̃ per draw.
 * ``method="table"``: a :class:`QuantileTable` of ε on a grid in (log β, u),
   bilinear in (log β, u); monotone in u, so a value never leaves [ξ, 1/ξ].
   Its largest error in the distribution function, max |D_β(ε̂(u)) − u|, is
@@ -40,7 +40,7 @@ def invert_cdf(u, beta, a, b, xi, c, gamma):
             hi = x
         else:
             lo = x
-        if hi - lo < 1e-12 * hi:
+        if abs(f) <= 1e-15 or hi - lo <= 4e-16 * hi:
             break
         step = f / p if p > 0.0 else 0.0
         candidate = x - step
