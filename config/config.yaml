@@ -10,6 +10,7 @@ pbeta:
   samples_per_beta: 100000
   resolution: null                          # default_resolution(gamma, beta)
   bins: 140
+  stability_grid: 25                         # (a, b) map of the analytic form
   trajectory: {gamma: "1/2", beta: 10.0, resolution: 2000}
   benchmark:
     gamma: "4/5"

@@ -8,6 +8,7 @@ pbeta:
   samples_per_beta: 300
   resolution: 200
   bins: 24
+  stability_grid: 4                         # (a, b) map of the analytic form
   trajectory: {gamma: "1/2", beta: 10.0, resolution: 200}
   benchmark:
     gamma: "4/5"

@@ -53,8 +53,10 @@ def test_derivatives_match_finite_differences(a, b):
     for z, y in zip(zs, ys, strict=True):
         _, fz, fzz, fzy = f_tilde(z, y, a, b, XI, C)
         hz, hy = 1e-3 * z, 1e-3 * y
-        d1 = (f(z + 3 * hz, y) - 9 * f(z + 2 * hz, y) + 45 * f(z + hz, y)
-              - 45 * f(z - hz, y) + 9 * f(z - 2 * hz, y) - f(z - 3 * hz, y)) / (60 * hz)  # fmt: skip
+        d1 = (
+            f(z + 3 * hz, y) - 9 * f(z + 2 * hz, y) + 45 * f(z + hz, y)
+            - 45 * f(z - hz, y) + 9 * f(z - 2 * hz, y) - f(z - 3 * hz, y)
+        ) / (60 * hz)  # fmt: skip
         d2 = (-f(z + 2 * hz, y) + 16 * f(z + hz, y) - 30 * f(z, y) + 16 * f(z - hz, y)
               - f(z - 2 * hz, y)) / (12 * hz**2)  # fmt: skip
         dzy = (

@@ -28,7 +28,7 @@ def test_samples_outside_range_are_an_error_not_clipped():
 def _config(**pbeta):
     base = {
         "gammas": ["4/5", "1"], "beta": {"min": 0.1, "max": 100.0, "count": 4},
-        "samples_per_beta": 10, "resolution": None, "bins": 10,
+        "samples_per_beta": 10, "resolution": None, "bins": 10, "stability_grid": 3,
         "trajectory": {"gamma": "1/2", "beta": 1.0, "resolution": 200},
         "benchmark": {"gamma": "4/5", "betas": [1.0], "resolutions": [40, 200],
                       "samples": 5, "reference_resolution": 800},

@@ -109,3 +109,106 @@ register_targets(
     + [f"{RESULTS}/figures/fig_2_2a_{t}.{ext}" for t in PBETA_FIG_TAGS for ext in ("png", "pdf")]
     + figure_pair("bench_exact")
 )
+
+
+# Ch. 2.3 / 3.2.3: the analytic p_beta(epsilon), fitted to the Monte-Carlo data.
+
+
+rule pbeta_fit:
+    """Maximum-likelihood a, b of eq. (2.68) over all beta jointly; per-beta quality."""
+    input:
+        f"{RESULTS}/pbeta/mc_{{p}}-{{s}}.nc",
+    output:
+        f"{RESULTS}/pbeta/fit_{{p}}-{{s}}.nc",
+    log:
+        f"{RESULTS}/logs/pbeta_fit_{{p}}-{{s}}.log",
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=20,
+    script:
+        "../scripts/pbeta_fit.py"
+
+
+rule pbeta_stability:
+    """Positivity (2.40) and App. A.1's condition over a grid of (a, b)."""
+    input:
+        f"{RESULTS}/pbeta/fit_{{p}}-{{s}}.nc",
+    output:
+        f"{RESULTS}/pbeta/stability_{{p}}-{{s}}.nc",
+    log:
+        f"{RESULTS}/logs/pbeta_stability_{{p}}-{{s}}.log",
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=30,
+    script:
+        "../scripts/pbeta_stability.py"
+
+
+rule fig_2_2b:
+    input:
+        fit=f"{RESULTS}/pbeta/fit_{{p}}-{{s}}.nc",
+        mc=f"{RESULTS}/pbeta/mc_{{p}}-{{s}}.nc",
+    output:
+        report(
+            f"{RESULTS}/figures/fig_2_2b_{{p}}-{{s}}.png",
+            caption="../report/fig_2_2b.rst",
+            category="Ch. 2",
+        ),
+        f"{RESULTS}/figures/fig_2_2b_{{p}}-{{s}}.pdf",
+    log:
+        f"{RESULTS}/logs/fig_2_2b_{{p}}-{{s}}.log",
+    threads: 1
+    script:
+        "../scripts/fig_2_2b.py"
+
+
+rule fig_pbeta_fit:
+    input:
+        fit=f"{RESULTS}/pbeta/fit_{{p}}-{{s}}.nc",
+        mc=f"{RESULTS}/pbeta/mc_{{p}}-{{s}}.nc",
+    output:
+        report(
+            f"{RESULTS}/figures/pbeta_fit_{{p}}-{{s}}.png",
+            caption="../report/pbeta_fit.rst",
+            category="Ch. 2",
+        ),
+        f"{RESULTS}/figures/pbeta_fit_{{p}}-{{s}}.pdf",
+    log:
+        f"{RESULTS}/logs/fig_pbeta_fit_{{p}}-{{s}}.log",
+    threads: 1
+    script:
+        "../scripts/fig_pbeta_fit.py"
+
+
+rule fig_pbeta_stability:
+    input:
+        f"{RESULTS}/pbeta/stability_{{p}}-{{s}}.nc",
+    output:
+        report(
+            f"{RESULTS}/figures/pbeta_stability_{{p}}-{{s}}.png",
+            caption="../report/pbeta_stability.rst",
+            category="Ch. 2",
+        ),
+        f"{RESULTS}/figures/pbeta_stability_{{p}}-{{s}}.pdf",
+    log:
+        f"{RESULTS}/logs/fig_pbeta_stability_{{p}}-{{s}}.log",
+    threads: 1
+    script:
+        "../scripts/fig_pbeta_stability.py"
+
+
+register_targets(
+    [
+        f"{RESULTS}/{kind}_{t}.{ext}"
+        for t in PBETA_FIG_TAGS
+        for kind in (
+            "figures/fig_2_2b",
+            "figures/pbeta_fit",
+            "figures/pbeta_stability",
+        )
+        for ext in ("png", "pdf")
+    ]
+    + [f"{RESULTS}/pbeta/fit_{t}.nc" for t in PBETA_FIG_TAGS]
+)

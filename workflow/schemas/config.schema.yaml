@@ -23,7 +23,8 @@ properties:
     type: object
     description: "Ch. 2: Monte-Carlo distribution p_beta(epsilon) of the coefficient of restitution."
     additionalProperties: false
-    required: [gammas, beta, samples_per_beta, resolution, bins, trajectory, benchmark]
+    required: [gammas, beta, samples_per_beta, resolution, bins, trajectory, benchmark,
+               stability_grid]
     properties:
       gammas:
         type: array
@@ -65,6 +66,12 @@ properties:
         type: integer
         minimum: 2
         description: Number of histogram bins in epsilon.
+      stability_grid:
+        type: integer
+        minimum: 2
+        description: >
+          Points per parameter (a and b, log-spaced) of the positivity / App. A.1
+          condition map of the analytic form.
       trajectory:
         type: object
         description: A single example collision whose trajectory is stored for plotting.

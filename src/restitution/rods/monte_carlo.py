@@ -8,7 +8,12 @@ import xarray as xr
 from .memory_equation import default_resolution, sample_exact
 from .ratios import parse_gamma
 
-__all__ = ["pbeta_histograms", "summarize_samples"]
+__all__ = ["QUANTILE_LEVELS", "pbeta_histograms", "summarize_samples"]
+
+#: Probability levels at which the empirical quantile function is stored. The
+#: fit of the analytic form uses them (bins between consecutive sample quantiles
+#: hold equal counts), and so does the KS distance, to 1/1000.
+QUANTILE_LEVELS = np.linspace(0.0, 1.0, 1001)
 
 
 def summarize_samples(eps, edges):
@@ -38,6 +43,7 @@ def summarize_samples(eps, edges):
         "var_epsilon_sq": eps2.var(ddof=1) if n > 1 else 0.0,
         "min_epsilon": eps.min(),
         "max_epsilon": eps.max(),
+        "quantiles": np.quantile(eps, QUANTILE_LEVELS, method="inverted_cdf"),
     }
 
 
@@ -122,6 +128,8 @@ def pbeta_histograms(gamma, betas, n, *, seeds, bins, resolution=None, threads=N
                 "units": "1", "long_name": "smallest epsilon observed"}),
             "max_epsilon": (("beta",), stack("max_epsilon"), {
                 "units": "1", "long_name": "largest epsilon observed"}),
+            "epsilon_quantile": (("beta", "probability"), stack("quantiles"), {
+                "units": "1", "long_name": "empirical quantile function of epsilon"}),
             "resolution": (("beta",), np.array(used, dtype=np.int64), {
                 "units": "1/tau", "long_name": "grid points per unit dimensionless time"}),
         },
@@ -129,6 +137,8 @@ def pbeta_histograms(gamma, betas, n, *, seeds, bins, resolution=None, threads=N
             "beta": ("beta", betas, {"units": "1", "long_name": "beta = E_tr / T_B"}),
             "epsilon": ("epsilon", centres, {
                 "units": "1", "long_name": "coefficient of restitution (bin centre)"}),
+            "probability": ("probability", QUANTILE_LEVELS, {
+                "units": "1", "long_name": "probability level of the quantile"}),
         },
         attrs={
             "title": f"Monte-Carlo p_beta(epsilon) for gamma = {ratio} from eq. (2.18)",

@@ -1,0 +1,310 @@
+"""Fit the analytic p_β(ε) to the Monte-Carlo data (thesis sec. 2.4.2, done properly).
+
+The thesis tuned a and b of eq. (2.68) by eye. Here they are the maximum-
+likelihood estimate over all β jointly. The data of one β are its sample
+quantiles Q_k at probability levels u_k (stored by the Monte-Carlo stage): the
+bin between consecutive quantiles holds n (u_{k+1} − u_k) samples, so the
+binned log-likelihood is
+
+    log L(θ) = Σ_β Σ_k n (u_{k+1} − u_k) log[D_β(Q_{k+1}; θ) − D_β(Q_k; θ)],
+
+D_β the analytic distribution function (eq. 3.10). Standard errors come from
+the inverse Hessian of −log L at the optimum; they measure the statistical
+precision *given the form*, not how well the form fits, which the per-β KS
+distance and χ² report.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+from scipy import optimize
+
+from .analytic import analytic_cdf
+
+__all__ = ["FitResult", "fit_analytic", "ks_distance", "chi_square"]
+
+#: Probability floor for a bin the model gives (numerically) no weight.
+_FLOOR = 1e-300
+
+
+@dataclass
+class FitResult:
+    """Maximum-likelihood parameters of one analytic form."""
+
+    form: str
+    names: tuple
+    values: np.ndarray
+    covariance: np.ndarray
+    log_likelihood: float
+    converged: bool
+    message: str
+    evaluations: int
+    extras: dict = field(default_factory=dict)
+
+    @property
+    def stderr(self):
+        return np.sqrt(np.diag(self.covariance))
+
+    def as_dict(self):
+        return dict(zip(self.names, self.values, strict=True))
+
+
+def _counts(levels, n_samples):
+    return np.outer(np.asarray(n_samples, dtype=float), np.diff(levels))
+
+
+def log_likelihood(params, gamma, betas, quantiles, counts, form="thesis"):
+    """The binned log-likelihood above for parameters (a, b)."""
+    a, b = params
+    if not (np.isfinite(a) and np.isfinite(b) and b > 0):
+        return -np.inf
+    d = analytic_cdf(quantiles, np.asarray(betas)[:, None], gamma, a, b, form=form)
+    prob = np.diff(d, axis=1)
+    return float(np.sum(counts * np.log(np.maximum(prob, _FLOOR))))
+
+
+def ks_distance(gamma, betas, quantiles, levels, params, form="thesis"):
+    """max_k |u_k − D_β(Q_k)| per β: the KS distance, resolved to the level spacing."""
+    a, b = params
+    d = analytic_cdf(quantiles, np.asarray(betas)[:, None], gamma, a, b, form=form)
+    # Compare with the empirical CDF just below and at each quantile.
+    upper = np.abs(d - levels[None, :])
+    lower = np.abs(d - np.concatenate([[0.0], levels[:-1]])[None, :])
+    return np.maximum(upper, lower).max(axis=1)
+
+
+def chi_square(gamma, betas, counts, edges, params, form="thesis", min_expected=5.0):
+    """Pearson χ² of histogram counts against the form, per β, and its degrees of freedom.
+
+    Bins with fewer than ``min_expected`` expected counts are merged into
+    their neighbour so that the χ² law applies.
+    """
+    a, b = params
+    chi2, dof = [], []
+    for row, beta in zip(counts, betas, strict=True):
+        d = analytic_cdf(edges, beta, gamma, a, b, form=form)
+        expected = row.sum() * np.diff(d)
+        obs_m, exp_m = [], []
+        acc_o = acc_e = 0.0
+        for o, e in zip(row, expected, strict=True):
+            acc_o += o
+            acc_e += e
+            if acc_e >= min_expected:
+                obs_m.append(acc_o)
+                exp_m.append(acc_e)
+                acc_o = acc_e = 0.0
+        if obs_m:
+            obs_m[-1] += acc_o
+            exp_m[-1] += acc_e
+        obs_m, exp_m = np.array(obs_m), np.array(exp_m)
+        chi2.append(float(np.sum((obs_m - exp_m) ** 2 / np.maximum(exp_m, _FLOOR))))
+        dof.append(max(1, obs_m.size - 1))
+    return np.array(chi2), np.array(dof)
+
+
+def _hessian(f, x, rel_step=1e-3):
+    n = x.size
+    h = rel_step * np.maximum(np.abs(x), 1e-2)
+    hess = np.empty((n, n))
+    for i in range(n):
+        for j in range(i, n):
+            ei, ej = np.eye(n)[i] * h[i], np.eye(n)[j] * h[j]
+            value = (f(x + ei + ej) - f(x + ei - ej) - f(x - ei + ej) + f(x - ei - ej)) / (
+                4 * h[i] * h[j]
+            )
+            hess[i, j] = hess[j, i] = value
+    return hess
+
+
+def fit_analytic(gamma, betas, quantiles, n_samples, levels, *, form="thesis",
+                 grid=None):  # fmt: skip
+    """Maximum-likelihood (a, b) of the analytic form from Monte-Carlo quantiles.
+
+    Parameters
+    ----------
+    gamma : str, Fraction or (int, int)
+    betas : array_like, shape (m,)
+    quantiles : array_like, shape (m, K + 1)
+        Sample quantiles of ε per β at ``levels``.
+    n_samples : array_like, shape (m,)
+    levels : array_like, shape (K + 1,)
+        Probability levels, from 0 to 1.
+    form : {"thesis"}
+    grid : array_like, optional
+        Starting grid for a and b (default 13 values log-spaced on
+        [0.05, 200]); the best point seeds Nelder–Mead
+        in (log a, log b).
+
+    Returns
+    -------
+    FitResult
+    """
+    betas = np.asarray(betas, dtype=float)
+    quantiles = np.asarray(quantiles, dtype=float)
+    levels = np.asarray(levels, dtype=float)
+    counts = _counts(levels, n_samples)
+    grid = np.geomspace(0.05, 200, 13) if grid is None else np.asarray(grid, dtype=float)
+
+    def negll_log(theta):
+        return -log_likelihood(np.exp(theta), gamma, betas, quantiles, counts, form)
+
+    start = min(((a, b) for a in grid for b in grid),
+                key=lambda ab: negll_log(np.log(ab)))  # fmt: skip
+    res = optimize.minimize(negll_log, np.log(start), method="Nelder-Mead",
+                            options={"xatol": 1e-7, "fatol": 1e-7, "maxiter": 2000})  # fmt: skip
+    best = np.exp(res.x)
+
+    def negll(params):
+        return -log_likelihood(params, gamma, betas, quantiles, counts, form)
+
+    hess = _hessian(negll, best)
+    try:
+        covariance = np.linalg.inv(hess)
+    except np.linalg.LinAlgError:
+        covariance = np.full((2, 2), np.nan)
+    return FitResult(
+        form=form, names=("a", "b"), values=best, covariance=covariance,
+        log_likelihood=-float(res.fun), converged=bool(res.success), message=str(res.message),
+        evaluations=int(res.nfev), extras={"start": start},
+    )  # fmt: skip
+
+
+def analytic_moments(gamma, betas, a, b, *, form="thesis", n_grid=20001):
+    """⟨ε⟩ and Var ε of the analytic form per β (trapezoid on a fine ε grid on [ξ, 1/ξ])."""
+    from .analytic import analytic_pdf
+    from .ratios import parse_gamma
+
+    ratio = parse_gamma(gamma)
+    eps = np.linspace(ratio.xi, 1 / ratio.xi, n_grid)
+    p = analytic_pdf(eps[None, :], np.asarray(betas, dtype=float)[:, None], gamma, a, b,
+                     form=form)  # fmt: skip
+    norm = np.trapezoid(p, eps, axis=1)
+    mean = np.trapezoid(p * eps, eps, axis=1) / norm
+    var = np.trapezoid(p * (eps[None, :] - mean[:, None]) ** 2, eps, axis=1) / norm
+    return mean, var
+
+
+def cross_derivative(z, y, gamma, a, b):
+    """∂²f/∂x∂y = −(z/y) ∂²f̃/∂z² + ∂²f̃/∂z∂y at z = x/y (App. A.1's sufficient condition: ≤ 0)."""
+    from .analytic import f_tilde
+    from .ratios import parse_gamma
+
+    ratio = parse_gamma(gamma)
+    xi, c = ratio.xi, (2 * np.log(ratio.gamma)) ** 2
+    z, y = np.broadcast_arrays(np.asarray(z, dtype=float), np.asarray(y, dtype=float))
+    out = np.empty(z.shape)
+    for idx in np.ndindex(z.shape):
+        _, _, fzz, fzy = f_tilde(z[idx], y[idx], a, b, xi, c)
+        out[idx] = -(z[idx] / y[idx]) * fzz + fzy
+    return out
+
+
+def fit_dataset(mc, *, forms=("thesis",)):
+    """Fit every form to one Monte-Carlo file (``pbeta_mc`` output); per-β quality included.
+
+    Returns an :class:`xarray.Dataset` with the parameters, their covariance,
+    the log-likelihood, and per β the KS distance, χ² with its degrees of
+    freedom, and ⟨ε⟩, Var ε of the fitted form beside the Monte-Carlo ones.
+    """
+    import xarray as xr
+
+    gamma = mc.attrs["gamma"]
+    betas = mc.beta.values
+    quantiles = mc["epsilon_quantile"].values
+    levels = mc.probability.values
+    rows = []
+    for form in forms:
+        res = fit_analytic(gamma, betas, quantiles, mc.n_samples.values, levels, form=form)
+        ks = ks_distance(gamma, betas, quantiles, levels, res.values, form)
+        chi2, dof = chi_square(gamma, betas, mc.counts.values, mc.epsilon_edges.values,
+                               res.values, form)  # fmt: skip
+        mean, var = analytic_moments(gamma, betas, *res.values, form=form)
+        rows.append((res, ks, chi2, dof, mean, var))
+    names = list(rows[0][0].names)
+
+    def stack(i):
+        return np.array([r[i] for r in rows])
+
+    one = {"units": "1"}
+    return xr.Dataset(
+        {
+            "value": (("form", "parameter"), np.array([r[0].values for r in rows]),
+                      one | {"long_name": "maximum-likelihood parameter of h(z, y), eq. (2.68)"}),
+            "stderr": (("form", "parameter"), np.array([r[0].stderr for r in rows]),
+                       one | {"long_name": "standard error (inverse Hessian of -log L)"}),
+            "covariance": (("form", "parameter", "parameter_2"),
+                           np.array([r[0].covariance for r in rows]),
+                           one | {"long_name": "covariance of the parameters"}),
+            "log_likelihood": (("form",), np.array([r[0].log_likelihood for r in rows]),
+                               one | {"long_name": "binned log-likelihood at the optimum"}),
+            "converged": (("form",), np.array([r[0].converged for r in rows], dtype=np.int8),
+                          one | {"long_name": "optimizer converged (1) or not (0)"}),
+            "ks_distance": (("form", "beta"), stack(1), one | {
+                "long_name": "KS distance between the fitted form and the Monte-Carlo sample"}),
+            "chi_square": (("form", "beta"), stack(2), one | {
+                "long_name": "Pearson chi^2 of the Monte-Carlo histogram against the form"}),
+            "chi_square_dof": (("form", "beta"), stack(3).astype(np.int64), one | {
+                "long_name": "degrees of freedom of chi_square"}),
+            "mean_epsilon": (("form", "beta"), stack(4), one | {
+                "long_name": "<epsilon> of the fitted form"}),
+            "var_epsilon": (("form", "beta"), stack(5), one | {
+                "long_name": "Var epsilon of the fitted form"}),
+            "mc_mean_epsilon": (("beta",), mc.mean_epsilon.values, one | {
+                "long_name": "<epsilon> of the Monte-Carlo sample"}),
+            "mc_var_epsilon": (("beta",), mc.var_epsilon.values, one | {
+                "long_name": "Var epsilon of the Monte-Carlo sample"}),
+            "mc_stderr_mean_epsilon": (("beta",), mc.stderr_mean_epsilon.values, one | {
+                "long_name": "standard error of the Monte-Carlo <epsilon>"}),
+        },
+        coords={
+            "form": ("form", list(forms), {"units": "1", "long_name": "form of h(z, y)"}),
+            "parameter": ("parameter", names, {"units": "1", "long_name": "parameter name"}),
+            "parameter_2": ("parameter_2", names, {"units": "1", "long_name": "parameter name"}),
+            "beta": ("beta", betas, {"units": "1", "long_name": "beta = E_tr / T_B"}),
+        },
+        attrs={"gamma": gamma, "title": f"fit of the analytic p_beta(epsilon), gamma = {gamma}",
+               "method": "binned maximum likelihood on sample-quantile bins, all beta jointly"},
+    )  # fmt: skip
+
+
+def stability_dataset(gamma, a_fit, b_fit, *, a_grid, b_grid, eps_grid, beta_grid, z_grid,
+                      y_grid):  # fmt: skip
+    """Where positivity (2.40) and App. A.1's condition ∂²f/∂x∂y ≤ 0 hold, over (a, b).
+
+    Per (a, b): the minimum of p_β(ε) over the (ε, β) grid and the maximum of
+    ∂²f/∂x∂y over the (z, y) grid; at the fitted (a, b) also the full map of
+    ∂²f/∂x∂y over (z, y).
+    """
+    import xarray as xr
+
+    from .analytic import analytic_pdf
+
+    min_pdf = np.empty((a_grid.size, b_grid.size))
+    max_cross = np.empty_like(min_pdf)
+    for i, a in enumerate(a_grid):
+        for j, b in enumerate(b_grid):
+            min_pdf[i, j] = analytic_pdf(eps_grid[:, None], beta_grid[None, :], gamma, a, b).min()
+            max_cross[i, j] = cross_derivative(z_grid[:, None], y_grid[None, :], gamma, a, b).max()
+    cross_fit = cross_derivative(z_grid[:, None], y_grid[None, :], gamma, a_fit, b_fit)
+    one = {"units": "1"}
+    return xr.Dataset(
+        {
+            "min_pdf": (("a", "b"), min_pdf, one | {
+                "long_name": "minimum of p_beta(epsilon) over the (epsilon, beta) grid"}),
+            "max_cross_derivative": (("a", "b"), max_cross, one | {
+                "long_name": "maximum of d2f/dxdy over the (z, y) grid (App. A.1: <= 0 suffices)"}),
+            "cross_derivative_at_fit": (("z", "y"), cross_fit, one | {
+                "long_name": "d2f/dxdy at the fitted (a, b)"}),
+        },
+        coords={
+            "a": ("a", a_grid, one | {"long_name": "parameter a of eq. (2.68)"}),
+            "b": ("b", b_grid, one | {"long_name": "parameter b of eq. (2.68)"}),
+            "z": ("z", z_grid, one | {"long_name": "z = x / y = epsilon^2"}),
+            "y": ("y", y_grid, one | {"long_name": "y = beta / 2"}),
+        },
+        attrs={"gamma": gamma, "a_fit": float(a_fit), "b_fit": float(b_fit),
+               "eps_grid": f"{eps_grid.size} points on [{eps_grid[0]}, {eps_grid[-1]}]",
+               "beta_grid": f"{beta_grid.size} log-spaced on [{beta_grid[0]}, {beta_grid[-1]}]"},
+    )  # fmt: skip
