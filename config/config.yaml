@@ -17,4 +17,5 @@ pbeta:
     betas: [0.1, 1.0, 10.0, 100.0]
     resolutions: [40, 100, 200, 400, 800, 1600, 3200]
     samples: 2000
+    sampler_samples: 20000
     reference_resolution: 16000

@@ -15,4 +15,5 @@ pbeta:
     betas: [1.0]
     resolutions: [40, 200]
     samples: 20
+    sampler_samples: 300
     reference_resolution: 800

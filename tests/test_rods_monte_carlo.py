@@ -45,7 +45,8 @@ def _config(**pbeta):
         ({"beta": {"min": 10.0, "max": 1.0, "count": 3}}, "pbeta.beta"),
         ({"resolution": 30}, "pbeta.resolution"),
         ({"benchmark": {"gamma": "4/5", "betas": [1.0], "resolutions": [60],
-                        "samples": 5, "reference_resolution": 800}},
+                        "samples": 5, "reference_resolution": 800,
+                      "sampler_samples": 100}},
          "pbeta.benchmark.resolutions[0]"),
     ],
 )  # fmt: skip

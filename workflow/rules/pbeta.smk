@@ -212,3 +212,42 @@ register_targets(
     ]
     + [f"{RESULTS}/pbeta/fit_{t}.nc" for t in PBETA_FIG_TAGS]
 )
+
+
+rule pbeta_bench_samplers:
+    """Draws/s and KS distance of the three samplers: inversion, table, exact solver."""
+    input:
+        mc=f"{RESULTS}/pbeta/mc_{{p}}-{{s}}.nc",
+        fit=f"{RESULTS}/pbeta/fit_{{p}}-{{s}}.nc",
+    output:
+        f"{RESULTS}/benchmarks/samplers_{{p}}-{{s}}.nc",
+    log:
+        f"{RESULTS}/logs/pbeta_bench_samplers_{{p}}-{{s}}.log",
+    threads: 1  # measures single-core throughput
+    resources:
+        mem_mb=1500,
+        runtime=30,
+    script:
+        "../scripts/pbeta_bench_samplers.py"
+
+
+rule fig_bench_samplers:
+    input:
+        f"{RESULTS}/benchmarks/samplers_{{p}}-{{s}}.nc",
+    output:
+        report(
+            f"{RESULTS}/figures/bench_samplers_{{p}}-{{s}}.png",
+            caption="../report/bench_samplers.rst",
+            category="Benchmarks",
+        ),
+        f"{RESULTS}/figures/bench_samplers_{{p}}-{{s}}.pdf",
+    log:
+        f"{RESULTS}/logs/fig_bench_samplers_{{p}}-{{s}}.log",
+    threads: 1
+    script:
+        "../scripts/fig_bench_samplers.py"
+
+
+register_targets(
+    [f"{RESULTS}/figures/bench_samplers_{t}.{ext}" for t in PBETA_FIG_TAGS for ext in ("png", "pdf")]
+)

@@ -94,7 +94,7 @@ properties:
         type: object
         description: Cost and discretisation error of the memory-equation solver.
         additionalProperties: false
-        required: [gamma, betas, resolutions, samples, reference_resolution]
+        required: [gamma, betas, resolutions, samples, reference_resolution, sampler_samples]
         properties:
           gamma:
             type: string
@@ -118,6 +118,12 @@ properties:
             type: integer
             minimum: 1
             description: Bath realisations per (beta, resolution) point.
+          sampler_samples:
+            type: integer
+            minimum: 100
+            description: >
+              Draws per beta with which the three samplers of epsilon (inversion,
+              table, exact solver) are compared for cost and KS distance.
           reference_resolution:
             type: integer
             minimum: 1

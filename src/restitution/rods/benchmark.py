@@ -22,7 +22,7 @@ import xarray as xr
 from .memory_equation import _draw_noise, grid_spec, sample_exact, solve_from_noise
 from .ratios import parse_gamma
 
-__all__ = ["benchmark_exact", "aggregate_noise"]
+__all__ = ["aggregate_noise", "benchmark_exact", "benchmark_samplers"]
 
 
 def aggregate_noise(z, factor):
@@ -154,4 +154,84 @@ def benchmark_exact(gamma, betas, resolutions, *, samples, reference_resolution,
             "reference_resolution": int(reference_resolution),
             "samples": int(samples),
         },
+    )  # fmt: skip
+
+
+def _ks_to_quantiles(samples, quantiles, levels):
+    """max_k |F_n(Q_k) − u_k| with F_n the samples' empirical CDF (both sides of each Q_k)."""
+    s = np.sort(samples)
+    upper = np.searchsorted(s, quantiles, side="right") / s.size
+    lower = np.searchsorted(s, quantiles, side="left") / s.size
+    below = np.concatenate([[0.0], levels[:-1]])
+    return float(max(np.max(np.abs(upper - levels)), np.max(np.abs(lower - below))))
+
+
+def benchmark_samplers(mc, fit, *, samples, seed, form="thesis", log=None):
+    """Cost and accuracy of the three ways to draw ε: inversion, table, the exact solver.
+
+    Accuracy is the KS distance of each method's draws at every β of the
+    Monte-Carlo file to that file's sample (through its stored quantiles);
+    cost is draws per second on one thread, with one β per draw drawn from the
+    file's β grid for the analytic methods (as in the gas) and one β at a time
+    for the exact solver.
+    """
+    from .sampling import build_table, sample_analytic
+
+    gamma = mc.attrs["gamma"]
+    a, b = fit.value.sel(form=form).values
+    betas = mc.beta.values
+    quantiles, levels = mc["epsilon_quantile"].values, mc.probability.values
+    rng = np.random.default_rng(seed)
+    t0 = time.perf_counter()
+    table = build_table(gamma, a, b, form=form)
+    build_seconds = time.perf_counter() - t0
+    methods = ("invert", "table", "exact")
+    ks = np.empty((len(methods), betas.size))
+    exact_seconds = 0.0
+    for i, beta in enumerate(betas):
+        child = int(rng.integers(2**31))
+        ks[0, i] = _ks_to_quantiles(sample_analytic(gamma, beta, samples, a, b, seed=child,
+                                                    form=form), quantiles[i], levels)  # fmt: skip
+        ks[1, i] = _ks_to_quantiles(sample_analytic(gamma, beta, samples, a, b, seed=child,
+                                                    form=form, method="table", table=table),
+                                    quantiles[i], levels)  # fmt: skip
+        sample_exact(gamma, beta, 4, seed=child, threads=1)  # warm
+        t1 = time.perf_counter()
+        eps = sample_exact(gamma, beta, samples, seed=child, threads=1)
+        exact_seconds += time.perf_counter() - t1
+        ks[2, i] = _ks_to_quantiles(eps, quantiles[i], levels)
+    n_rate = max(samples * betas.size, 200_000)
+    mixed = betas[rng.integers(0, betas.size, n_rate)]
+    rates = np.empty(len(methods))
+    for m, method in enumerate(methods[:2]):
+        kwargs = {"method": method, "table": table} if method == "table" else {}
+        sample_analytic(gamma, mixed[:10], 10, a, b, seed=0, form=form, **kwargs)  # warm
+        n = n_rate if method == "table" else min(n_rate, 50_000)
+        t1 = time.perf_counter()
+        sample_analytic(gamma, mixed[:n], n, a, b, seed=1, form=form, **kwargs)
+        rates[m] = n / (time.perf_counter() - t1)
+    rates[2] = samples * betas.size / exact_seconds
+    if log is not None:
+        log(f"draws/s: invert {rates[0]:.3g}, table {rates[1]:.3g}, exact {rates[2]:.3g}; "
+            f"table CDF error {table.max_cdf_error:.2g}")  # fmt: skip
+    one = {"units": "1"}
+    return xr.Dataset(
+        {
+            "ks_distance": (("sampler", "beta"), ks, one | {
+                "long_name": "KS distance of the method's draws to the Monte-Carlo sample"}),
+            "draws_per_second": (("sampler",), rates, {"units": "1/s", "long_name":
+                "draws of epsilon per second on one thread"}),
+            "table_max_cdf_error": ((), table.max_cdf_error, one | {
+                "long_name": "max |D(eps_table(u)) - u| of the quantile table"}),
+            "table_build_seconds": ((), build_seconds, {"units": "s", "long_name":
+                "time to build the quantile table"}),
+        },
+        coords={
+            "sampler": ("sampler", list(methods), one | {"long_name": "sampling method"}),
+            "beta": ("beta", betas, one | {"long_name": "beta = E_tr / T_B"}),
+        },
+        attrs={"gamma": gamma, "form": form, "a": float(a), "b": float(b),
+               "samples_per_beta": int(samples),
+               "speedup_table_over_exact": float(rates[1] / rates[2]),
+               "speedup_invert_over_exact": float(rates[0] / rates[2])},
     )  # fmt: skip
