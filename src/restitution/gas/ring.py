@@ -1,0 +1,165 @@
+"""Event-driven dynamics of N vibrating rods on a ring (thesis ch. 3.1–3.2).
+
+Point particles (the rods' lengths only enter through γ, ch. 3.1) on a ring of
+length N, masses Γ₁ = 1 + γ and Γ₂ = 1 + 1/γ alternating (in units of the
+reduced mass μ, so μ = 1 and E_tr = Δv²/2). Between collisions particles fly
+freely and their baths relax, T_B(t) = T_B(t₀) e^{−(t−t₀)/τ} (ch. 3.5.2), which
+is applied exactly at a particle's next collision. At a collision of the pair
+(i, i+1) with relative velocity u = v_i − v_{i+1} > 0:
+
+    ε from the collision rule (:mod:`.rules`),
+    v_i' = V − ε u m_{i+1}/M,  v_{i+1}' = V + ε u m_i/M   (M = m_i + m_{i+1}, V = P/M),
+    T_B' = T̄_B + (1 − ε²) E_tr / (2 N_mod) for both     (eq. 3.5).
+
+The velocity update conserves momentum for unequal masses; the thesis' form
+(3.6)–(3.8) with (1 + ε)/2 does so only for equal masses and is what this
+reduces to at γ = 1.
+
+Only the two pairs next to a collision change their next collision time, so
+the times sit in a tournament tree (:mod:`.queue`) and positions are
+advanced lazily: O(log N) per collision instead of the thesis' O(N) scan
+(:func:`run_events_scan` keeps that one as the benchmark's baseline).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numba
+import numpy as np
+
+from .queue import tree_build, tree_top, tree_update_range
+from .rules import restitution_coefficient
+
+__all__ = ["RUNNING", "COLLAPSE", "COLLISION_LIMIT", "run_events", "run_events_scan"]
+
+RUNNING, COLLAPSE, COLLISION_LIMIT = 0, 1, 2
+
+
+@numba.njit(cache=True, nogil=True, inline="always")
+def _pair_time(i, n, length, x, last, v, now):
+    """Collision time of the pair (i, i+1 mod n) seen from time ``now``; inf if separating."""
+    j = i + 1 if i + 1 < n else 0
+    rel = v[i] - v[j]
+    if rel <= 0.0:
+        return np.inf
+    xi = x[i] + v[i] * (now - last[i])
+    xj = x[j] + v[j] * (now - last[j])
+    if j == 0:
+        xj += length
+    gap = xj - xi
+    # Rounding can leave two just-collided particles a hair apart in the wrong order.
+    if gap < 0.0:
+        gap = 0.0
+    return now + gap / rel
+
+
+@numba.njit(cache=True, nogil=True)
+def init_queue(x, last, v, length, now, key, tree, size):
+    n = x.shape[0]
+    for i in range(n):
+        key[i] = _pair_time(i, n, length, x, last, v, now)
+    key[n] = np.inf
+    tree_build(key, tree, size, n)
+
+
+@numba.njit(cache=True, nogil=True, inline="always")
+def _collide(i, n, tc, x, last, v, bath, mass, short, n_modes, damping_rate, rule, epsilon,
+             approx, exact, beta_hist, hist_lo, hist_inv_width):  # fmt: skip
+    """Advance the pair (i, i+1) to time tc and apply one collision. Returns (used_table)."""
+    j = i + 1 if i + 1 < n else 0
+    for k in (i, j):
+        dt = tc - last[k]
+        x[k] += v[k] * dt
+        if damping_rate > 0.0:
+            bath[k] *= math.exp(-damping_rate * dt)
+        last[k] = tc
+    u = v[i] - v[j]
+    big_m = mass[i] + mass[j]
+    mu = mass[i] * mass[j] / big_m
+    e_tr = 0.5 * mu * u * u
+    if short[i]:
+        t_short, t_long = bath[i], bath[j]
+    else:
+        t_short, t_long = bath[j], bath[i]
+    eps, beta, used = restitution_coefficient(rule, e_tr, t_short, t_long, epsilon, approx,
+                                              exact)  # fmt: skip
+    if beta_hist.shape[0] > 0 and beta < np.inf:
+        b = int((math.log10(beta) - hist_lo) * hist_inv_width) if beta > 0.0 else 0
+        b = min(max(b, 0), beta_hist.shape[0] - 1)
+        beta_hist[b] += 1
+    velocity_cm = (mass[i] * v[i] + mass[j] * v[j]) / big_m
+    v[i] = velocity_cm - eps * u * mass[j] / big_m
+    v[j] = velocity_cm + eps * u * mass[i] / big_m
+    new_bath = 0.5 * (bath[i] + bath[j]) + (1.0 - eps * eps) * e_tr / (2.0 * n_modes)
+    bath[i] = new_bath
+    bath[j] = new_bath
+    return used
+
+
+@numba.njit(cache=True, nogil=True)
+def run_events(x, last, v, bath, mass, short, key, tree, size, length, clock, t_stop,
+               max_collisions, n_modes, damping_rate, rule, epsilon, approx, exact, counters,
+               beta_hist, hist_lo, hist_inv_width, collapse_window):  # fmt: skip
+    """Process collisions up to time ``t_stop`` (tournament-tree algorithm).
+
+    ``clock[0]`` is the current time; ``counters`` = [collisions, table
+    fallbacks, collisions at the last collapse check]; ``clock[1]`` the time
+    of the last check. Every ``collapse_window`` collisions the time advanced
+    is compared with the time: if it is below 1e-12 of it, the collision rate
+    has diverged (inelastic collapse, ch. 3.2.2). Returns the status.
+    """
+    n = x.shape[0]
+    while True:
+        pair = tree_top(tree)
+        tc = key[pair]
+        if tc > t_stop:
+            return RUNNING
+        if counters[0] >= max_collisions:
+            return COLLISION_LIMIT
+        used = _collide(pair, n, tc, x, last, v, bath, mass, short, n_modes, damping_rate, rule,
+                        epsilon, approx, exact, beta_hist, hist_lo, hist_inv_width)  # fmt: skip
+        if not used:
+            counters[1] += 1
+        clock[0] = tc
+        left = pair - 1 if pair > 0 else n - 1
+        right = pair + 1 if pair + 1 < n else 0
+        key[pair] = _pair_time(pair, n, length, x, last, v, tc)
+        key[left] = _pair_time(left, n, length, x, last, v, tc)
+        key[right] = _pair_time(right, n, length, x, last, v, tc)
+        if 0 < pair < n - 1:
+            tree_update_range(key, tree, size, left, right)
+        else:  # the three leaves wrap around the ring: two runs
+            tree_update_range(key, tree, size, 0, 1 if pair == 0 else 0)
+            tree_update_range(key, tree, size, n - 2 if pair == n - 1 else n - 1, n - 1)
+        counters[0] += 1
+        if counters[0] - counters[2] >= collapse_window:
+            if tc - clock[1] <= 1e-12 * max(1.0, tc):
+                return COLLAPSE
+            counters[2] = counters[0]
+            clock[1] = tc
+
+
+@numba.njit(cache=True, nogil=True)
+def run_events_scan(x, last, v, bath, mass, short, length, clock, t_stop, max_collisions,
+                    n_modes, rule, epsilon, approx, exact, counters):  # fmt: skip
+    """The thesis' algorithm (ch. 3.2.1): scan all pairs for the next collision, O(N) each.
+
+    Kept as the baseline of ``benchmarks/``; no damping, no collapse check.
+    """
+    n = x.shape[0]
+    no_hist = np.zeros(0, dtype=np.int64)
+    while counters[0] < max_collisions:
+        now = clock[0]
+        best, best_t = -1, np.inf
+        for i in range(n):
+            t = _pair_time(i, n, length, x, last, v, now)
+            if t < best_t:
+                best, best_t = i, t
+        if best < 0 or best_t > t_stop:
+            return RUNNING
+        _collide(best, n, best_t, x, last, v, bath, mass, short, n_modes, 0.0, rule, epsilon,
+                 approx, exact, no_hist, 0.0, 0.0)  # fmt: skip
+        clock[0] = best_t
+        counters[0] += 1
+    return COLLISION_LIMIT

@@ -1,0 +1,88 @@
+"""Collision rules of the granular gas: where the coefficient of restitution comes from.
+
+The event loop (:mod:`.ring`) is shared; only this choice differs (ch. 3.2):
+
+* ``constant`` — a fixed ε (default γ): the deterministic model that runs into
+  the inelastic collapse (ch. 3.2.2).
+* ``approximate`` — ε drawn from the analytic p_β(ε) (ch. 2.3, 3.2.3) with
+  β = E_tr / T̄_B, T̄_B the mean bath temperature of the pair, through the
+  tabulated inverse of :mod:`restitution.rods.sampling`.
+* ``exact`` — ε from the memory equation (2.18) solved for this collision,
+  each rod's bridge with its *own* bath temperature in (2.21), by the
+  two-level solver of :mod:`restitution.rods.refinement`.
+
+All three are one numba function, :func:`restitution_coefficient`, switching
+on an integer, so that the event loop is compiled once.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numba
+import numpy as np
+
+from ..rods.refinement import _solve_refined
+from ..rods.sampling import table_draw
+
+__all__ = ["RULES", "restitution_coefficient"]
+
+RULES = {"constant": 0, "approximate": 1, "exact": 2}
+CONSTANT, APPROXIMATE, EXACT = 0, 1, 2
+
+
+@numba.njit(cache=True, nogil=True, inline="always")
+def restitution_coefficient(rule, e_tr, t_short, t_long, epsilon, approx, exact):
+    """ε for one collision with translational energy E_tr (eq. 3.12 units).
+
+    Parameters
+    ----------
+    rule : int
+        ``RULES[name]``.
+    e_tr : float
+        E_tr = μ Δv²/2 = Δv²/2 (μ = 1 in these units).
+    t_short, t_long : float
+        Bath temperatures of the shorter and the longer rod.
+    epsilon : float
+        The constant rule's ε (and γ for cold baths in the others).
+    approx : tuple
+        The quantile table (see :class:`restitution.rods.sampling.QuantileTable`).
+    exact : tuple
+        Grid and work arrays of the two-level memory-equation solver.
+
+    Returns
+    -------
+    (float, float, bool)
+        ε, the β used (inf for cold baths), and whether the table was used
+        (False: exact inversion outside the table's β range).
+    """
+    if rule == CONSTANT:
+        return epsilon, np.inf, True
+    if rule == APPROXIMATE:
+        mean_t = 0.5 * (t_short + t_long)
+        beta = e_tr / mean_t if mean_t > 0.0 else np.inf
+        (log_beta0, inv_dlog_beta, n_beta, seg_end, seg_inv_du, seg_cells, seg_first, values,
+         a, b, xi, c, gamma) = approx  # fmt: skip
+        eps, used = table_draw(np.random.random(), beta, log_beta0, inv_dlog_beta, n_beta,
+                               seg_end, seg_inv_du, seg_cells, seg_first, values, a, b, xi, c,
+                               gamma)  # fmt: skip
+        return eps, beta, used
+    # EXACT: the memory equation with both bath temperatures.
+    (fine_step, m, period, neg_log_tol, coarse_step, bridge_factor, zc_short, zc_long,
+     work, gamma) = exact  # fmt: skip
+    if t_short <= 0.0 and t_long <= 0.0:
+        return gamma, np.inf, True  # q ≡ 0: ε = γ exactly (sec. 2.2.2)
+    # σ_i² = Δτ/(2β_i) = Δτ T_i/(2 E_tr) (eq. 2.21)
+    sd_short = math.sqrt(fine_step * max(t_short, 0.0) / (2.0 * e_tr))
+    sd_long = math.sqrt(fine_step * max(t_long, 0.0) / (2.0 * e_tr))
+    for k in range(zc_short.shape[0]):
+        zc_short[k] = np.random.standard_normal()
+    for k in range(zc_long.shape[0]):
+        zc_long[k] = np.random.standard_normal()
+    u = np.random.random()
+    key = np.uint64(np.random.randint(0, 2**62))
+    crit = neg_log_tol * (sd_short**2 + sd_long**2) / fine_step * coarse_step / 2.0
+    eps, _ = _solve_refined(zc_short, zc_long, u, key, sd_short, sd_long, fine_step, m, period,
+                            crit, bridge_factor, work)  # fmt: skip
+    beta = e_tr / (0.5 * (t_short + t_long))
+    return eps, beta, True

@@ -1,0 +1,114 @@
+"""The ring gas (thesis ch. 3): conservation laws, stationary state, collapse, elastic limit."""
+
+import numpy as np
+import pytest
+from scipy import stats
+
+from restitution.gas import simulate
+
+PBETA = {"form": "thesis", "a": 3.2223, "b": 40.267}  # the γ = 4/5 fit (README)
+
+
+@pytest.fixture(scope="module")
+def equilibrium_run():
+    # ≥ 1e6 collisions, undamped, stochastic rule, started at equipartition.
+    return simulate(1000, rule="approximate", pbeta=PBETA, t_max=8000.0, seed=1,
+                    initial="equilibrium", n_modes=10)  # fmt: skip
+
+
+def test_energy_and_momentum_conserved(equilibrium_run):
+    ds = equilibrium_run
+    assert ds.attrs["status"] == "completed"
+    assert ds.attrs["n_collisions"] >= 1_000_000
+    e = ds.total_energy.values
+    assert np.max(np.abs(e / e[0] - 1)) < 1e-10  # E_kin + N_mod Σ T_B (eq. 3.5)
+    assert abs(ds.attrs["energy_drift"]) < 1e-10
+    scale = np.sqrt(2 * ds.kinetic_energy.values[0] * 1000)  # ~ Σ m |v|
+    assert np.max(np.abs(ds.momentum.values)) < 1e-10 * scale
+
+
+def test_stationary_state_equipartition_and_maxwell(equilibrium_run):
+    """E_kin/N → E/(N(2N_mod + 1)) (ch. 3.3.1); Maxwell velocities (3.13) per rod type."""
+    ds = equilibrium_run
+    late = ds.time > 2000
+    e_kin = ds.kinetic_energy.where(late, drop=True).values / 1000
+    expected = ds.attrs["stationary_kinetic_energy"] / 1000
+    # Fluctuations of E_kin/N: ~ T/√(2N) = 0.5/√2000 ≈ 0.011 relative per sample.
+    assert e_kin.mean() == pytest.approx(expected, rel=0.02)
+    final = simulate(1000, rule="approximate", pbeta=PBETA, t_max=4000.0, seed=2,
+                     initial="equilibrium", snapshot_times=[4000.0])  # fmt: skip
+    v = final.velocity.isel(snapshot_time=0).values
+    temperature = 2 * float(final.kinetic_energy[-1]) / 1000
+    for parity, mass in ((0, 1.8), (1, 2.25)):
+        sample = v[parity::2] * np.sqrt(mass / temperature)
+        assert stats.kstest(sample, "norm").pvalue > 1e-3
+
+
+def test_stationary_collision_rate_kinetic_theory(equilibrium_run):
+    """Ṅ = N √(T/(2π)) (T = 2 E_kin/N): ideal-gas gaps (density 1 at contact) times
+    ⟨(v_i − v_{i+1})₊⟩ = √(T/μ)/√(2π), μ = 1. The thesis' (3.14), N/(2√π (2N_mod + 1)),
+    does not scale as √T; at N_mod = 10 it is 0.59 of this."""
+    ds = equilibrium_run
+    late = ds.where(ds.time > 2000, drop=True)
+    rate = (late.collisions[-1] - late.collisions[0]) / (late.time[-1] - late.time[0])
+    temperature = 2 * late.kinetic_energy.mean() / 1000
+    predicted = 1000 * np.sqrt(temperature / (2 * np.pi))
+    assert float(rate) == pytest.approx(float(predicted), rel=0.03)
+    thesis = 1000 / (2 * np.sqrt(np.pi) * 21)
+    assert abs(float(rate) / thesis - 1) > 0.3  # the printed formula is off
+
+
+def test_constant_rule_collapses_stochastic_does_not():
+    """ε = γ = 0.8 runs into the inelastic collapse (ch. 3.2.2); the vibrating rods,
+    from the same initial state, do not."""
+    collapsed = simulate(500, rule="constant", t_max=200.0, seed=3)
+    assert collapsed.attrs["status"] == "inelastic_collapse"
+    assert 0 < collapsed.attrs["collapse_time"] < 200
+    stochastic = simulate(500, rule="approximate", pbeta=PBETA, t_max=200.0, seed=3)
+    assert stochastic.attrs["status"] == "completed"
+    assert stochastic.time[-1] == 200.0
+    # Same initial state: identical kinetic energy at t = 0.
+    assert collapsed.kinetic_energy[0] == stochastic.kinetic_energy[0]
+
+
+def test_elastic_equal_masses_exchange_velocities():
+    """ε = 1, γ = 1: energy conserved, velocities only exchanged (the ideal gas)."""
+    ds = simulate(200, rule="constant", epsilon=1.0, gamma="1", t_max=100.0, seed=4,
+                  snapshot_times=[0.0, 100.0])  # fmt: skip
+    v0, v1 = ds.velocity.values
+    np.testing.assert_allclose(np.sort(v0), np.sort(v1), rtol=0, atol=1e-12)
+    assert not np.allclose(v0, v1)
+    assert abs(ds.attrs["energy_drift"]) < 1e-12
+    assert ds.attrs["n_collisions"] > 1000
+
+
+def test_elastic_unequal_masses_conserve_energy():
+    ds = simulate(200, rule="constant", epsilon=1.0, t_max=100.0, seed=5)
+    assert abs(ds.attrs["energy_drift"]) < 1e-12
+    assert np.all(ds.bath_temperature_mean.values == 0)
+
+
+def test_damping_dissipates():
+    ds = simulate(300, rule="approximate", pbeta=PBETA, t_max=300.0, seed=6, damping_time=20.0)
+    e = ds.total_energy.values
+    assert e[-1] < 0.5 * e[0]
+    assert np.all(np.diff(e) <= 1e-9 * e[0])  # never gains energy
+
+
+def test_exact_rule_runs_and_conserves_energy():
+    ds = simulate(100, rule="exact", t_max=30.0, seed=7, exact_resolution=200)
+    assert ds.attrs["status"] == "completed"
+    assert abs(ds.attrs["energy_drift"]) < 1e-10
+    assert ds.bath_temperature_mean[-1] > 0
+
+
+@pytest.mark.parametrize(
+    ("kwargs", "match"),
+    [({"n_particles": 101}, "even"), ({"rule": "magic"}, "rule"), ({"n_modes": 0}, "n_modes"),
+     ({"t_max": -1.0}, "t_max"), ({"rule": "approximate"}, "pbeta"),
+     ({"damping_time": 0.0}, "damping_time"), ({"initial": "hot"}, "initial")],
+)  # fmt: skip
+def test_bad_arguments(kwargs, match):
+    args = {"n_particles": 100, "rule": "constant", "t_max": 1.0, "seed": 0} | kwargs
+    with pytest.raises(ValueError, match=match):
+        simulate(args.pop("n_particles"), **args)
