@@ -19,3 +19,21 @@ pbeta:
     samples: 2000
     sampler_samples: 20000
     reference_resolution: 16000
+
+gas:
+  # Ch. 3: N rods on a ring, types alternating (length ratio gamma, masses 1+gamma, 1+1/gamma).
+  gamma: "4/5"
+  n_modes: 10             # N_mod (not stated in the thesis): bath holds 20/21 of the energy
+  exact_resolution: 400   # points per unit tau of the exact rule (|bias <eps>| < 1e-3, README)
+  runs:
+    exact_10k:       {rule: exact, n_particles: 10000, t_max: 1.0e+5, initial: cold,
+                      snapshot_times: [14000, 20000, 100000]}
+    exact_50:        {rule: exact, n_particles: 50, t_max: 1.0e+4, initial: cold}
+    constant_10k:    {rule: constant, n_particles: 10000, t_max: 1.0e+5, initial: cold}
+    approximate_10k: {rule: approximate, n_particles: 10000, t_max: 1.0e+6, initial: cold,
+                      snapshot_times: [14000, 20000]}
+    # Damping time: ~40 mean free times at unit temperature (not stated in the thesis).
+    damped_1k:       {rule: approximate, n_particles: 1000, t_max: 1.0e+5, initial: cold,
+                      damping_time: 100.0}
+  n_modes_sweep: {values: [1, 10, 100], rule: approximate, n_particles: 1000, t_max: 1.0e+4}
+  ensemble: {rules: [exact, approximate], seeds: 10, n_particles: 1000, t_max: 2000.0}

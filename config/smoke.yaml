@@ -17,3 +17,18 @@ pbeta:
     samples: 20
     sampler_samples: 300
     reference_resolution: 800
+
+gas:
+  gamma: "4/5"
+  n_modes: 10
+  exact_resolution: 200
+  runs:
+    exact_small:       {rule: exact, n_particles: 20, t_max: 20.0, initial: cold,
+                        snapshot_times: [10.0]}
+    constant_small:    {rule: constant, n_particles: 200, t_max: 200.0, initial: cold}
+    approximate_small: {rule: approximate, n_particles: 200, t_max: 200.0, initial: cold,
+                        snapshot_times: [100.0]}
+    damped_small:      {rule: approximate, n_particles: 100, t_max: 100.0, initial: cold,
+                        damping_time: 20.0}
+  n_modes_sweep: {values: [1, 10], rule: approximate, n_particles: 50, t_max: 50.0}
+  ensemble: {rules: [exact, approximate], seeds: 2, n_particles: 40, t_max: 20.0}

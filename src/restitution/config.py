@@ -53,9 +53,36 @@ def beta_grid(beta_config: Mapping[str, Any]):
 
 def check_config(config: Mapping[str, Any]) -> None:
     """Raise :class:`ConfigError` naming the first key whose value is physically invalid."""
-    pbeta = config.get("pbeta")
-    if pbeta is None:
-        return
+    if "pbeta" in config:
+        _check_pbeta(config["pbeta"])
+    if "gas" in config:
+        _check_gas(config["gas"])
+        ratios = [parse_gamma(g) for g in config.get("pbeta", {}).get("gammas", [])]
+        if parse_gamma(config["gas"]["gamma"]) not in ratios:
+            _fail("gas.gamma", f"{config['gas']['gamma']} must be one of pbeta.gammas, whose "
+                  "fit the approximate rule reads")  # fmt: skip
+
+
+def _check_gas(gas: Mapping[str, Any]) -> None:
+    ratio = _gamma("gas.gamma", gas["gamma"])
+    if ratio.p == ratio.s:
+        _fail("gas.gamma", "gamma = 1 makes every collision elastic (eq. 2.38); use p < s")
+    _resolution("gas.exact_resolution", gas["exact_resolution"], ratio)
+    sizes = {f"gas.runs.{name}": run for name, run in gas["runs"].items()}
+    sizes["gas.n_modes_sweep"] = gas["n_modes_sweep"]
+    sizes["gas.ensemble"] = gas["ensemble"]
+    for key, run in sizes.items():
+        if run["n_particles"] % 2:
+            _fail(f"{key}.n_particles", f"{run['n_particles']} must be even (rod types alternate)")
+        for i, t in enumerate(run.get("snapshot_times", [])):
+            if t > run["t_max"]:
+                _fail(f"{key}.snapshot_times[{i}]", f"{t} lies beyond t_max = {run['t_max']}")
+    for name in gas["runs"]:
+        if not name.replace("_", "").isalnum():
+            _fail(f"gas.runs.{name}", "run names may hold letters, digits and _ only")
+
+
+def _check_pbeta(pbeta: Mapping[str, Any]) -> None:
     ratios = [_gamma(f"pbeta.gammas[{i}]", g) for i, g in enumerate(pbeta["gammas"])]
     if len({(r.p, r.s) for r in ratios}) != len(ratios):
         _fail("pbeta.gammas", f"lists the same length ratio twice ({pbeta['gammas']})")

@@ -7,7 +7,7 @@ description: >
   here together with its rules file.
 type: object
 additionalProperties: false
-required: [run_name, base_seed, pbeta]
+required: [run_name, base_seed, pbeta, gas]
 properties:
   run_name:
     type: string
@@ -128,3 +128,67 @@ properties:
             type: integer
             minimum: 1
             description: Resolution of the reference solution the errors are measured against.
+  gas:
+    type: object
+    description: "Ch. 3: the one-dimensional granular gas of vibrating rods on a ring."
+    additionalProperties: false
+    required: [gamma, n_modes, exact_resolution, runs, n_modes_sweep, ensemble]
+    properties:
+      gamma:
+        type: string
+        pattern: "^[0-9]+(/[0-9]+)?$"
+        description: Length ratio p/s of neighbouring rods.
+      n_modes:
+        type: integer
+        minimum: 1
+        description: Vibrational modes per rod, N_mod (bath energy N_mod T_B).
+      exact_resolution:
+        type: integer
+        minimum: 1
+        description: Grid points per unit time of the exact rule's memory-equation solver.
+      runs:
+        type: object
+        description: Named runs; each becomes one job and one file results/<run>/gas/<name>.nc.
+        minProperties: 1
+        additionalProperties:
+          $ref: "#/$defs/gas_run"
+      n_modes_sweep:
+        type: object
+        description: Runs that differ only in N_mod (how cooling depends on it).
+        additionalProperties: false
+        required: [values, rule, n_particles, t_max]
+        properties:
+          values: {type: array, minItems: 1, items: {type: integer, minimum: 1},
+                   description: N_mod values.}
+          rule: {type: string, enum: [exact, approximate, constant], description: Collision rule.}
+          n_particles: {type: integer, minimum: 2, description: Number of rods (even).}
+          t_max: {type: number, exclusiveMinimum: 0, description: End time.}
+      ensemble:
+        type: object
+        description: Independent runs of two rules, to compare mean E_kin(t) and cost.
+        additionalProperties: false
+        required: [rules, seeds, n_particles, t_max]
+        properties:
+          rules: {type: array, minItems: 1, items: {type: string, enum: [exact, approximate, constant]},
+                  description: Rules to compare.}
+          seeds: {type: integer, minimum: 1, description: Runs per rule.}
+          n_particles: {type: integer, minimum: 2, description: Number of rods (even).}
+          t_max: {type: number, exclusiveMinimum: 0, description: End time.}
+$defs:
+  gas_run:
+    type: object
+    additionalProperties: false
+    required: [rule, n_particles, t_max, initial]
+    properties:
+      rule: {type: string, enum: [exact, approximate, constant], description: Collision rule.}
+      n_particles: {type: integer, minimum: 2, description: Number of rods (even).}
+      t_max: {type: number, exclusiveMinimum: 0, description: End time (thesis units).}
+      initial: {type: string, enum: [cold, equilibrium], description: Initial state.}
+      damping_time: {type: [number, "null"], exclusiveMinimum: 0,
+                     description: Bath relaxation time (ch. 3.5.2); null for undamped.}
+      epsilon: {type: [number, "null"], exclusiveMinimum: 0,
+                description: The constant rule's epsilon (default gamma).}
+      snapshot_times:
+        type: array
+        items: {type: number, minimum: 0}
+        description: Times at which the full state is stored.

@@ -19,4 +19,4 @@ ds = benchmark_exact(
     seeds=seeds,
     log=log.info,
 )
-write_dataset(ds, snakemake.output[0], config=bench, seed=seeds, rule="pbeta_bench_exact")  # noqa: F821
+write_dataset(ds, snakemake.output[0], config=bench, seed=seeds, workflow_rule="pbeta_bench_exact")  # noqa: F821

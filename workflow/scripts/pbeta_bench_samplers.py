@@ -13,4 +13,4 @@ seed = job_seed_sequence(config["base_seed"], "pbeta_bench_samplers", mc.attrs["
 ds = benchmark_samplers(mc, fit, samples=config["pbeta"]["benchmark"]["sampler_samples"],
                         seed=seed, log=log.info)  # fmt: skip
 write_dataset(ds, snakemake.output[0], config=config["pbeta"]["benchmark"], seed=seed,  # noqa: F821
-              rule="pbeta_bench_samplers")  # fmt: skip
+              workflow_rule="pbeta_bench_samplers")  # fmt: skip

@@ -16,4 +16,4 @@ for form in ds.form.values:
              form, values[0], errors[0], values[1], errors[1], ks.min(), ks.max())  # fmt: skip
 # No random numbers here (seed=[]); the Monte-Carlo input's seeds are recorded.
 write_dataset(ds, snakemake.output[0], config=snakemake.config["pbeta"], seed=[],  # noqa: F821
-              rule="pbeta_fit", input_seed=mc.attrs["seed"])  # fmt: skip
+              workflow_rule="pbeta_fit", input_seed=mc.attrs["seed"])  # fmt: skip

@@ -23,4 +23,4 @@ ds = pbeta_histograms(
     threads=snakemake.threads,  # noqa: F821
     log=log.info,
 )
-write_dataset(ds, snakemake.output[0], config=pbeta, seed=seeds, rule="pbeta_mc")  # noqa: F821
+write_dataset(ds, snakemake.output[0], config=pbeta, seed=seeds, workflow_rule="pbeta_mc")  # noqa: F821

@@ -24,4 +24,4 @@ log.info("fitted (a, b) = (%.4g, %.4g): max d2f/dxdy = %.3g; (a, b) with p < 0: 
          a_fit, b_fit, float(ds.cross_derivative_at_fit.max()),
          int((ds.min_pdf < 0).sum()), ds.min_pdf.size)  # fmt: skip
 write_dataset(ds, snakemake.output[0], config=snakemake.config["pbeta"], seed=[],  # noqa: F821
-              rule="pbeta_stability", input_seed=fit.attrs["input_seed"])  # fmt: skip
+              workflow_rule="pbeta_stability", input_seed=fit.attrs["input_seed"])  # fmt: skip

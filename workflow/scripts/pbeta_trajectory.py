@@ -36,4 +36,4 @@ ds = xr.Dataset(
         "resolution": traj["resolution"],
     },
 )
-write_dataset(ds, snakemake.output[0], config=spec, seed=seed, rule="pbeta_trajectory")  # noqa: F821
+write_dataset(ds, snakemake.output[0], config=spec, seed=seed, workflow_rule="pbeta_trajectory")  # noqa: F821

@@ -1,0 +1,121 @@
+# Ch. 3: the granular gas of vibrating rods. One job per configured run; the
+# approximate rule reads a, b from the ch. 2 fit of the same gamma.
+
+GAS = config["gas"]
+GAS_TAG = gamma_tag(GAS["gamma"])
+GAS_FIT = f"{RESULTS}/pbeta/fit_{GAS_TAG}.nc"
+GAS_SWEEP = [f"nmod_{n}" for n in GAS["n_modes_sweep"]["values"]]
+GAS_ENSEMBLE = [
+    f"{RESULTS}/gas/ensemble/{rule}_{seed}.nc"
+    for rule in GAS["ensemble"]["rules"]
+    for seed in range(GAS["ensemble"]["seeds"])
+]
+
+
+def gas_run_spec(name):
+    """The settings of a named run or of a point of the N_mod sweep ("nmod_<N_mod>")."""
+    if name in GAS["runs"]:
+        return dict(GAS["runs"][name], n_modes=GAS["n_modes"], seed_key=name)
+    sweep = GAS["n_modes_sweep"]
+    return {"rule": sweep["rule"], "n_particles": sweep["n_particles"], "t_max": sweep["t_max"],
+            "initial": "cold", "n_modes": int(name[len("nmod_"):]),
+            "seed_key": "nmod"}  # the same seed for every N_mod: only N_mod differs
+
+
+def gas_ensemble_spec(rule_name, seed):
+    ens = GAS["ensemble"]
+    # Member k of every rule starts from the same state (seed key), so the rules are
+    # compared on identical initial conditions.
+    return {"rule": rule_name, "n_particles": ens["n_particles"], "t_max": ens["t_max"],
+            "initial": "cold", "n_modes": GAS["n_modes"], "seed_key": f"ensemble_{seed}"}
+
+
+def gas_inputs(spec):
+    return [GAS_FIT] if spec["rule"] == "approximate" else []
+
+
+rule gas_run:
+    """One gas simulation: results/<run>/gas/<name>.nc (time series and snapshots)."""
+    input:
+        lambda wc: gas_inputs(gas_run_spec(wc.name)),
+    output:
+        f"{RESULTS}/gas/{{name}}.nc",
+    log:
+        f"{RESULTS}/logs/gas_{{name}}.log",
+    params:
+        spec=lambda wc: gas_run_spec(wc.name),
+    wildcard_constraints:
+        name="|".join(list(GAS["runs"]) + GAS_SWEEP),
+    threads: 1
+    resources:
+        mem_mb=2000,
+        runtime=120,
+    script:
+        "../scripts/gas_run.py"
+
+
+rule gas_ensemble_member:
+    """One member of the exact-vs-approximate ensemble (ch. 3.4)."""
+    input:
+        lambda wc: gas_inputs(gas_ensemble_spec(wc.rule, wc.seed)),
+    output:
+        f"{RESULTS}/gas/ensemble/{{rule}}_{{seed}}.nc",
+    log:
+        f"{RESULTS}/logs/gas_ensemble_{{rule}}_{{seed}}.log",
+    params:
+        spec=lambda wc: gas_ensemble_spec(wc.rule, wc.seed),
+    wildcard_constraints:
+        rule="exact|approximate|constant",
+        seed=r"\d+",
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=60,
+    script:
+        "../scripts/gas_run.py"
+
+
+rule gas_ensemble_summary:
+    """Mean E_kin(t) per rule over the ensemble, its error, and the cost of each rule."""
+    input:
+        GAS_ENSEMBLE,
+    output:
+        f"{RESULTS}/gas/ensemble_summary.nc",
+    log:
+        f"{RESULTS}/logs/gas_ensemble_summary.log",
+    threads: 1
+    script:
+        "../scripts/gas_ensemble_summary.py"
+
+
+GAS_FIGURES = ["fig_3_1", "fig_3_2", "fig_3_3", "fig_3_4", "fig_3_8", "fig_3_13", "fig_3_14",
+               "gas_n_modes", "gas_ensemble"]  # fmt: skip
+
+
+rule gas_figure:
+    input:
+        runs=[f"{RESULTS}/gas/{name}.nc" for name in GAS["runs"]],
+        sweep=[f"{RESULTS}/gas/{name}.nc" for name in GAS_SWEEP],
+        ensemble=f"{RESULTS}/gas/ensemble_summary.nc",
+    output:
+        report(
+            f"{RESULTS}/figures/{{figure}}.png",
+            caption="../report/gas_figures.rst",
+            category="Ch. 3",
+            subcategory="{figure}",
+        ),
+        f"{RESULTS}/figures/{{figure}}.pdf",
+    log:
+        f"{RESULTS}/logs/{{figure}}.log",
+    wildcard_constraints:
+        figure="|".join(GAS_FIGURES),
+    params:
+        runs=GAS["runs"],
+    threads: 1
+    script:
+        "../scripts/fig_gas.py"
+
+
+register_targets(
+    [f"{RESULTS}/figures/{f}.{ext}" for f in GAS_FIGURES for ext in ("png", "pdf")]
+)

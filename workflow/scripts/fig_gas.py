@@ -1,0 +1,185 @@
+"""Figures of ch. 3 (one script, one function per figure; runs are picked by their attributes)."""
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+from restitution.io import read_dataset, save_figure  # noqa: E402
+
+RUNS = [read_dataset(p) for p in snakemake.input.runs]  # noqa: F821
+SWEEP = [read_dataset(p) for p in snakemake.input.sweep]  # noqa: F821
+ENSEMBLE = read_dataset(snakemake.input.ensemble)  # noqa: F821
+FIGURE = snakemake.wildcards.figure  # noqa: F821
+
+
+def pick(rule, *, damped=False, largest=True):
+    """The configured run with this rule (damped or not), of the largest (or smallest) N."""
+    mine = [r for r in RUNS if r.attrs["rule"] == rule
+            and np.isfinite(r.attrs["damping_time"]) == damped]  # fmt: skip
+    if not mine:
+        return None
+    return sorted(mine, key=lambda r: r.attrs["n_particles"])[-1 if largest else 0]
+
+
+def per_particle(ds, var="kinetic_energy"):
+    t = ds.time.values
+    keep = t > 0
+    return t[keep], ds[var].values[keep] / ds.attrs["n_particles"]
+
+
+def label(ds):
+    return f"{ds.attrs['rule']}, N = {ds.attrs['n_particles']}"
+
+
+def distinct(*runs):
+    seen, out = set(), []
+    for ds in runs:
+        if ds is not None and id(ds) not in seen:
+            seen.add(id(ds))
+            out.append(ds)
+    return out
+
+
+def fig_3_1(fig):
+    ax = fig.subplots()
+    for ds in distinct(pick("exact"), pick("constant"), pick("exact", largest=False)):
+        if ds is not None:
+            t, e = per_particle(ds)
+            ax.loglog(t, e, label=label(ds) + ("" if ds.attrs["status"] == "completed"
+                                               else f" ({ds.attrs['status']})"))  # fmt: skip
+    small = pick("exact", largest=False)
+    if small is not None:
+        t, b = per_particle(small, "bath_temperature_mean")
+        # T_B is the energy of a mode (two quadratic degrees of freedom); T_B/2 is what
+        # equipartition sets equal to E_kin/N (one quadratic degree of freedom).
+        ax.loglog(t, 0.5 * b * small.attrs["n_particles"], "-.",
+                  label=r"$T_B/2$ (per quadratic d.o.f.), " + label(small))  # fmt: skip
+        ax.axhline(small.attrs["stationary_kinetic_energy"] / small.attrs["n_particles"],
+                   color="0.5", lw=0.6, ls=":", label="equipartition")  # fmt: skip
+    ax.set_xlabel("t")
+    ax.set_ylabel(r"$E_{kin}/N$")
+    ax.legend(fontsize=8, frameon=False)
+    ax.set_title("Fig. 3.1: kinetic energy per particle", fontsize=10)
+
+
+def fig_3_2(fig):
+    ax = fig.subplots()
+    for ds in distinct(pick("exact"), pick("exact", largest=False)):
+        if ds is not None:
+            t = ds.time.values[1:]
+            ax.loglog(t, ds.collisions.values[1:], label=label(ds))
+            temp = 2 * ds.attrs["stationary_kinetic_energy"] / ds.attrs["n_particles"]
+            rate = ds.attrs["n_particles"] * np.sqrt(temp / (2 * np.pi))
+            ax.loglog(t, rate * t, ":", color="0.4", lw=0.8)
+    inset = ax.inset_axes([0.55, 0.1, 0.4, 0.35])
+    for ds, style in ((pick("constant"), "--"), (pick("exact"), "-")):
+        if ds is not None:
+            inset.plot(ds.time[1:], ds.collisions[1:], style, label=ds.attrs["rule"])
+    inset.set_yscale("log")
+    inset.legend(fontsize=6)
+    ax.set_xlabel("t")
+    ax.set_ylabel("collisions")
+    ax.set_title(r"Fig. 3.2: collisions; dotted: stationary rate $N\sqrt{T/2\pi}$", fontsize=10)
+    ax.legend(fontsize=8, frameon=False, loc="upper left")
+
+
+def space_time(fig, ds, title):
+    ax = fig.subplots()
+    t = ds.time.values
+    lin = np.linspace(0, t[-1], 200)
+    rho = np.array([ds.density.values[np.searchsorted(t, s)] for s in lin])
+    mesh = ax.pcolormesh(ds.x, lin, rho, cmap="gray_r", vmin=0, vmax=min(5, rho.max()),
+                         shading="auto")  # fmt: skip
+    fig.colorbar(mesh, ax=ax, label="coarse-grained density")
+    ax.set_xlabel("x")
+    ax.set_ylabel("t")
+    ax.set_title(f"{title}: {label(ds)}", fontsize=10)
+
+
+def fig_3_3(fig):
+    space_time(fig, pick("exact"), "Fig. 3.3")
+
+
+def fig_3_13(fig):
+    space_time(fig, pick("approximate", damped=True), "Fig. 3.13 (damped)")
+
+
+def fig_3_4(fig):
+    ds = next((r for r in (pick("exact"), pick("approximate")) if "snapshot_time" in r.dims), None)
+    axes = fig.subplots(1, max(1, ds.snapshot_time.size), squeeze=False)[0]
+    for ax, k in zip(axes, range(ds.snapshot_time.size), strict=False):
+        ax.plot(ds.position[k], ds.velocity[k], ",", color="k")
+        ax.set_xlabel("x")
+        ax.set_ylabel("v")
+        ax.set_title(f"Fig. 3.4: t = {float(ds.snapshot_time[k]):g}, {label(ds)}", fontsize=9)
+
+
+def fig_3_8(fig):
+    ax = fig.subplots()
+    for ds, lw in ((pick("exact"), 0.8), (pick("approximate"), 2.0)):
+        if ds is not None:
+            t, e = per_particle(ds)
+            ax.loglog(t, e, lw=lw, label=label(ds))
+            eq = ds.attrs["stationary_kinetic_energy"] / ds.attrs["n_particles"]
+    ax.axhline(eq, color="k", lw=0.6, label="equilibrium")
+    ax.set_xlabel("t")
+    ax.set_ylabel(r"$E_{kin}/N$")
+    ax.legend(fontsize=8, frameon=False)
+    ax.set_title("Fig. 3.8: exact vs approximate rule", fontsize=10)
+
+
+def fig_3_14(fig):
+    ax = fig.subplots()
+    ds = pick("approximate", damped=True)
+    t, e = per_particle(ds)
+    ax.loglog(t, e)
+    ax.set_xlabel("t")
+    ax.set_ylabel(r"$E_{kin}/N$")
+    ax.set_title(f"Fig. 3.14: damped, tau = {ds.attrs['damping_time']:g}, {label(ds)}",
+                 fontsize=10)  # fmt: skip
+
+
+def gas_n_modes(fig):
+    ax = fig.subplots()
+    for ds in sorted(SWEEP, key=lambda r: r.attrs["n_modes"]):
+        t, e = per_particle(ds)
+        line = ax.loglog(t, e, label=rf"$N_{{mod}}={ds.attrs['n_modes']}$")
+        ax.axhline(ds.attrs["stationary_kinetic_energy"] / ds.attrs["n_particles"],
+                   color=line[0].get_color(), lw=0.6, ls=":")  # fmt: skip
+    ax.set_xlabel("t")
+    ax.set_ylabel(r"$E_{kin}/N$")
+    ax.legend(fontsize=8, frameon=False)
+    ax.set_title("cooling for several N_mod (dotted: equipartition)", fontsize=10)
+
+
+def gas_ensemble(fig):
+    ax1, ax2 = fig.subplots(1, 2)
+    t = ENSEMBLE.time.values
+    keep = t > 0
+    for rule in ENSEMBLE.rule.values:
+        m = ENSEMBLE.mean_kinetic_energy.sel(rule=rule).values[keep]
+        s = ENSEMBLE.stderr_kinetic_energy.sel(rule=rule).values[keep]
+        wall = float(ENSEMBLE.wall_time_s.sel(rule=rule))
+        ax1.loglog(t[keep], m, label=f"{rule} ({wall:.3g} s per run)")
+        ax1.fill_between(t[keep], m - 2 * s, m + 2 * s, alpha=0.3)
+    ax1.set_xlabel("t")
+    ax1.set_ylabel(r"ensemble mean $E_{kin}/N$ ($\pm 2\sigma$)")
+    ax1.legend(fontsize=8, frameon=False)
+    if "difference_in_stderr" in ENSEMBLE:
+        ax2.semilogx(t[keep], ENSEMBLE.difference_in_stderr.values[keep])
+        ax2.axhline(2, color="k", lw=0.6, ls="--")
+        ax2.set_ylabel("|difference| / combined standard error")
+        ax2.set_title(
+            f"wall-time ratio {ENSEMBLE.attrs['wall_time_ratio']:.3g}; within 2σ: "
+            f"{100 * ENSEMBLE.attrs['fraction_within_2_sigma']:.0f} %",
+            fontsize=9,
+        )
+    ax2.set_xlabel("t")
+
+
+fig = plt.figure(figsize=(11 if FIGURE in ("fig_3_4", "gas_ensemble") else 7, 4.5),
+                 layout="constrained")  # fmt: skip
+globals()[FIGURE](fig)
+save_figure(fig, snakemake.output[0])  # noqa: F821
