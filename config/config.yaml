@@ -25,6 +25,7 @@ gas:
   gamma: "4/5"
   n_modes: 10             # N_mod (not stated in the thesis): bath holds 20/21 of the energy
   exact_resolution: 400   # points per unit tau of the exact rule (|bias <eps>| < 1e-3, README)
+  benchmark_sizes: [100, 1000, 10000, 100000]   # event loop: tree vs O(N) scan
   runs:
     exact_10k:       {rule: exact, n_particles: 10000, t_max: 1.0e+5, initial: cold,
                       snapshot_times: [14000, 20000, 100000]}

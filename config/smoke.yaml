@@ -22,6 +22,7 @@ gas:
   gamma: "4/5"
   n_modes: 10
   exact_resolution: 200
+  benchmark_sizes: [100, 1000]   # event loop: tree vs O(N) scan
   runs:
     exact_small:       {rule: exact, n_particles: 20, t_max: 20.0, initial: cold,
                         snapshot_times: [10.0]}

@@ -21,14 +21,17 @@ def setup_script(snakemake) -> logging.Logger:
     import numba
 
     numba.set_num_threads(max(1, min(int(snakemake.threads), numba.config.NUMBA_NUM_THREADS)))
-    logger = logging.getLogger(f"restitution.{snakemake.rule}")
-    logger.setLevel(logging.INFO)
-    logger.handlers.clear()
+    # Handlers go on the package's root logger, so that progress lines of the
+    # package's own modules (e.g. restitution.gas.simulation) reach the log file too.
+    root = logging.getLogger("restitution")
+    root.setLevel(logging.INFO)
+    root.handlers.clear()
     formatter = logging.Formatter("%(asctime)s %(name)s: %(message)s")
     handlers = [logging.StreamHandler(sys.stderr)]
     if len(snakemake.log):
         handlers.append(logging.FileHandler(snakemake.log[0], mode="w"))
     for handler in handlers:
         handler.setFormatter(formatter)
-        logger.addHandler(handler)
+        root.addHandler(handler)
+    logger = logging.getLogger(f"restitution.{snakemake.rule}")
     return logger

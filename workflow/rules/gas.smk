@@ -119,3 +119,39 @@ rule gas_figure:
 register_targets(
     [f"{RESULTS}/figures/{f}.{ext}" for f in GAS_FIGURES for ext in ("png", "pdf")]
 )
+
+
+rule gas_bench_event_loop:
+    """Collisions/s of the tournament tree and of the thesis' O(N) scan, per N."""
+    input:
+        GAS_FIT,
+    output:
+        f"{RESULTS}/benchmarks/event_loop.nc",
+    log:
+        f"{RESULTS}/logs/gas_bench_event_loop.log",
+    threads: 1  # single-core throughput
+    resources:
+        mem_mb=1000,
+        runtime=20,
+    script:
+        "../scripts/gas_bench_event_loop.py"
+
+
+rule fig_bench_event_loop:
+    input:
+        f"{RESULTS}/benchmarks/event_loop.nc",
+    output:
+        report(
+            f"{RESULTS}/figures/bench_event_loop.png",
+            caption="../report/bench_event_loop.rst",
+            category="Benchmarks",
+        ),
+        f"{RESULTS}/figures/bench_event_loop.pdf",
+    log:
+        f"{RESULTS}/logs/fig_bench_event_loop.log",
+    threads: 1
+    script:
+        "../scripts/fig_bench_event_loop.py"
+
+
+register_targets([f"{RESULTS}/figures/bench_event_loop.{ext}" for ext in ("png", "pdf")])

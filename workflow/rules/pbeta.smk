@@ -20,7 +20,11 @@ rule pbeta_mc:
         f"{RESULTS}/logs/pbeta_mc_{{p}}-{{s}}.log",
     params:
         gamma=lambda wc: gamma_from_tag(wc.p, wc.s),
-    threads: 2
+    # One thread per gamma: the gammas run side by side, and no job waits for two
+    # free cores while a long single-threaded gas run holds one.
+    threads: 1
+    # The ch. 2 results feed the fits and the approximate gas runs: start them first.
+    priority: 10
     resources:
         mem_mb=2000,
         runtime=120,
@@ -123,6 +127,7 @@ rule pbeta_fit:
     log:
         f"{RESULTS}/logs/pbeta_fit_{{p}}-{{s}}.log",
     threads: 1
+    priority: 10
     resources:
         mem_mb=1000,
         runtime=20,

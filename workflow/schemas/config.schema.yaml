@@ -132,7 +132,7 @@ properties:
     type: object
     description: "Ch. 3: the one-dimensional granular gas of vibrating rods on a ring."
     additionalProperties: false
-    required: [gamma, n_modes, exact_resolution, runs, n_modes_sweep, ensemble]
+    required: [gamma, n_modes, exact_resolution, runs, n_modes_sweep, ensemble, benchmark_sizes]
     properties:
       gamma:
         type: string
@@ -146,6 +146,11 @@ properties:
         type: integer
         minimum: 1
         description: Grid points per unit time of the exact rule's memory-equation solver.
+      benchmark_sizes:
+        type: array
+        minItems: 1
+        items: {type: integer, minimum: 4}
+        description: N at which the event loop (tree vs the thesis' O(N) scan) is benchmarked.
       runs:
         type: object
         description: Named runs; each becomes one job and one file results/<run>/gas/<name>.nc.

@@ -1,0 +1,36 @@
+"""Benchmark the gas' event loop: tournament tree against the thesis' O(N) scan.
+
+Usage (from the repository root)::
+
+    python benchmarks/event_loop.py [--sizes 100 1000 10000 100000] [--out benchmarks/out]
+
+Uses the approximate rule with a, b from results/thesis/pbeta/fit_4-5.nc if it
+exists (else the values in the README); writes <out>/event_loop.nc.
+"""
+
+import argparse
+import sys
+from pathlib import Path
+
+from restitution.gas.benchmark import benchmark_event_loop
+from restitution.io import read_dataset, write_dataset
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--sizes", type=int, nargs="+", default=[100, 1000, 10000, 100000])
+    parser.add_argument("--out", default="benchmarks/out")
+    parser.add_argument("--fit", default="results/thesis/pbeta/fit_4-5.nc")
+    args = parser.parse_args(argv)
+    pbeta = {"form": "thesis", "a": 3.2223, "b": 40.267}
+    if Path(args.fit).exists():
+        a, b = read_dataset(args.fit).value.sel(form="thesis").values
+        pbeta = {"form": "thesis", "a": float(a), "b": float(b)}
+    ds = benchmark_event_loop(args.sizes, pbeta=pbeta, log=lambda m: print(m, file=sys.stderr))
+    path = write_dataset(ds, Path(args.out) / "event_loop.nc", config=vars(args), seed=0)
+    print(ds.collisions_per_second.to_pandas().to_string(float_format=lambda x: f"{x:.3g}"))
+    print(f"written {path}")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,88 @@
+"""Cost per collision of the event loop: tournament tree against the thesis' O(N) scan."""
+
+from __future__ import annotations
+
+import time
+
+import numpy as np
+import xarray as xr
+
+from ..rods.ratios import parse_gamma
+from . import simulation
+from .queue import tree_arrays
+from .ring import init_queue, run_events, run_events_scan
+from .rules import RULES
+
+__all__ = ["benchmark_event_loop"]
+
+
+def _state(n, seed, gamma):
+    ratio = parse_gamma(gamma)
+    x, v, bath, mass, short = simulation._initial_state(n, ratio, "equilibrium", 10,
+                                                        np.random.default_rng(seed))  # fmt: skip
+    return x, v, bath, mass, short
+
+
+def benchmark_event_loop(sizes, *, pbeta, gamma="4/5", seed=0, min_seconds=0.5, log=None):
+    """Collisions per second of both algorithms with the approximate rule, per N.
+
+    Both start from the same equilibrium state; the tree runs for at least
+    ``min_seconds``, the scan for at least ``min_seconds`` or 200 collisions.
+    The approximate rule's table draw (sampling) is included in the cost.
+    """
+    table = simulation._table(str(parse_gamma(gamma)), float(pbeta["a"]), float(pbeta["b"]),
+                              pbeta.get("form", "thesis"))  # fmt: skip
+    approx = simulation._approx_tuple(table)
+    exact = simulation._dummy_exact()
+    rule = RULES["approximate"]
+    rates = {"tree": [], "scan": []}
+    for n in sizes:
+        for algorithm in ("tree", "scan"):
+            x, v, bath, mass, short = _state(n, seed, gamma)
+            last = np.zeros(n)
+            clock = np.zeros(2)
+            counters = np.zeros(3, dtype=np.int64)
+            budget = 1000 if algorithm == "tree" else 20
+            done, elapsed = 0, 0.0
+            if algorithm == "tree":
+                size, tree, key = tree_arrays(n)
+                init_queue(x, last, v, float(n), 0.0, key, tree, size)
+            simulation._seed_numba(seed)
+            while elapsed < min_seconds or (algorithm == "scan" and done < 200):
+                budget *= 2
+                t0 = time.perf_counter()
+                if algorithm == "tree":
+                    run_events(x, last, v, bath, mass, short, key, tree, size, float(n), clock,
+                               np.inf, done + budget, 10, 0.0, rule, 0.8, approx, exact,
+                               counters, np.zeros(0, dtype=np.int64), 0.0, 0.0,
+                               10**15)  # fmt: skip
+                else:
+                    run_events_scan(x, last, v, bath, mass, short, float(n), clock, np.inf,
+                                    done + budget, 10, rule, 0.8, approx, exact,
+                                    counters)  # fmt: skip
+                elapsed += time.perf_counter() - t0
+                done = int(counters[0])
+                if elapsed > 5 * min_seconds:
+                    break
+            rates[algorithm].append(done / elapsed)
+        if log is not None:
+            log(f"N = {n}: tree {rates['tree'][-1]:.3g}/s, scan {rates['scan'][-1]:.3g}/s, "
+                f"ratio {rates['tree'][-1] / rates['scan'][-1]:.3g}")  # fmt: skip
+    sizes = np.asarray(sizes, dtype=np.int64)
+    tree_rate, scan_rate = np.array(rates["tree"]), np.array(rates["scan"])
+    return xr.Dataset(
+        {
+            "collisions_per_second": (("algorithm", "n_particles"),
+                                      np.stack([tree_rate, scan_rate]), {"units": "1/s",
+                                      "long_name": "collisions per second on one thread"}),
+            "cost_per_collision": (("algorithm", "n_particles"),
+                                   1e9 / np.stack([tree_rate, scan_rate]), {"units": "ns",
+                                   "long_name": "wall time per collision, sampling included"}),
+        },
+        coords={
+            "algorithm": ("algorithm", ["tree", "scan"], {"units": "1", "long_name":
+                          "tree: O(log N) tournament tree; scan: the thesis' O(N) search"}),
+            "n_particles": ("n_particles", sizes, {"units": "1", "long_name": "N"}),
+        },
+        attrs={"rule": "approximate", "gamma": str(gamma)},
+    )  # fmt: skip
