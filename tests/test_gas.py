@@ -47,7 +47,7 @@ def test_stationary_state_equipartition_and_maxwell(equilibrium_run):
 def test_stationary_collision_rate_kinetic_theory(equilibrium_run):
     """Ṅ = N √(T/(2π)) (T = 2 E_kin/N): ideal-gas gaps (density 1 at contact) times
     ⟨(v_i − v_{i+1})₊⟩ = √(T/μ)/√(2π), μ = 1. The thesis' (3.14), N/(2√π (2N_mod + 1)),
-    does not scale as √T; at N_mod = 10 it is 0.59 of this."""
+    does not scale as √T; at N_mod = 10 it is 0.15 of this."""
     ds = equilibrium_run
     late = ds.where(ds.time > 2000, drop=True)
     rate = (late.collisions[-1] - late.collisions[0]) / (late.time[-1] - late.time[0])
