@@ -38,28 +38,27 @@ def benchmark_event_loop(sizes, *, pbeta, gamma="4/5", seed=0, min_seconds=0.5, 
     rates = {"tree": [], "scan": []}
     for n in sizes:
         for algorithm in ("tree", "scan"):
-            x, v, bath, mass, short = _state(n, seed, gamma)
-            last = np.zeros(n)
+            x, v, bath, mass, _ = _state(n, seed, gamma)
+            state = np.ascontiguousarray(np.stack([x, np.zeros(n), v, bath], axis=1))
+            masses = np.array([mass[0], mass[1]])
             clock = np.zeros(2)
             counters = np.zeros(3, dtype=np.int64)
             budget = 1000 if algorithm == "tree" else 20
             done, elapsed = 0, 0.0
             if algorithm == "tree":
                 size, tree, key = tree_arrays(n)
-                init_queue(x, last, v, float(n), 0.0, key, tree, size)
+                init_queue(state, float(n), 0.0, key, tree, size)
             simulation._seed_numba(seed)
             while elapsed < min_seconds or (algorithm == "scan" and done < 200):
                 budget *= 2
                 t0 = time.perf_counter()
                 if algorithm == "tree":
-                    run_events(x, last, v, bath, mass, short, key, tree, size, float(n), clock,
-                               np.inf, done + budget, 10, 0.0, rule, 0.8, approx, exact,
-                               counters, np.zeros(0, dtype=np.int64), 0.0, 0.0,
-                               10**15)  # fmt: skip
+                    run_events(state, masses, key, tree, size, float(n), clock, np.inf,
+                               done + budget, 10, 0.0, rule, 0.8, approx, exact, counters,
+                               np.zeros(0, dtype=np.int64), 0.0, 0.0, 10**15)  # fmt: skip
                 else:
-                    run_events_scan(x, last, v, bath, mass, short, float(n), clock, np.inf,
-                                    done + budget, 10, rule, 0.8, approx, exact,
-                                    counters)  # fmt: skip
+                    run_events_scan(state, masses, float(n), clock, np.inf, done + budget, 10,
+                                    rule, 0.8, approx, exact, counters)  # fmt: skip
                 elapsed += time.perf_counter() - t0
                 done = int(counters[0])
                 if elapsed > 5 * min_seconds:

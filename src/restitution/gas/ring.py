@@ -36,15 +36,19 @@ __all__ = ["RUNNING", "COLLAPSE", "COLLISION_LIMIT", "run_events", "run_events_s
 RUNNING, COLLAPSE, COLLISION_LIMIT = 0, 1, 2
 
 
+# Columns of the state array: one row (one cache line) per particle.
+X, LAST, V, BATH = 0, 1, 2, 3
+
+
 @numba.njit(cache=True, nogil=True, inline="always")
-def _pair_time(i, n, length, x, last, v, now):
+def _pair_time(i, n, length, state, now):
     """Collision time of the pair (i, i+1 mod n) seen from time ``now``; inf if separating."""
     j = i + 1 if i + 1 < n else 0
-    rel = v[i] - v[j]
+    rel = state[i, V] - state[j, V]
     if rel <= 0.0:
         return np.inf
-    xi = x[i] + v[i] * (now - last[i])
-    xj = x[j] + v[j] * (now - last[j])
+    xi = state[i, X] + state[i, V] * (now - state[i, LAST])
+    xj = state[j, X] + state[j, V] * (now - state[j, LAST])
     if j == 0:
         xj += length
     gap = xj - xi
@@ -55,52 +59,60 @@ def _pair_time(i, n, length, x, last, v, now):
 
 
 @numba.njit(cache=True, nogil=True)
-def init_queue(x, last, v, length, now, key, tree, size):
-    n = x.shape[0]
+def init_queue(state, length, now, key, tree, size):
+    n = state.shape[0]
     for i in range(n):
-        key[i] = _pair_time(i, n, length, x, last, v, now)
+        key[i] = _pair_time(i, n, length, state, now)
     key[n] = np.inf
     tree_build(key, tree, size, n)
 
 
 @numba.njit(cache=True, nogil=True, inline="always")
-def _collide(i, n, tc, x, last, v, bath, mass, short, n_modes, damping_rate, rule, epsilon,
-             approx, exact, beta_hist, hist_lo, hist_inv_width):  # fmt: skip
-    """Advance the pair (i, i+1) to time tc and apply one collision. Returns (used_table)."""
+def _collide(i, n, tc, state, masses, n_modes, damping_rate, rule, epsilon, approx, exact,
+             beta_hist, hist_lo, hist_inv_width):  # fmt: skip
+    """Advance the pair (i, i+1) to time tc and apply one collision. Returns used_table.
+
+    Even particles are the shorter rods (mass masses[0]), odd ones the longer.
+    """
     j = i + 1 if i + 1 < n else 0
-    for k in (i, j):
-        dt = tc - last[k]
-        x[k] += v[k] * dt
-        if damping_rate > 0.0:
-            bath[k] *= math.exp(-damping_rate * dt)
-        last[k] = tc
-    u = v[i] - v[j]
-    big_m = mass[i] + mass[j]
-    mu = mass[i] * mass[j] / big_m
-    e_tr = 0.5 * mu * u * u
-    if short[i]:
-        t_short, t_long = bath[i], bath[j]
+    dt = tc - state[i, LAST]
+    state[i, X] += state[i, V] * dt
+    state[i, LAST] = tc
+    if damping_rate > 0.0:
+        state[i, BATH] *= math.exp(-damping_rate * dt)
+    dt = tc - state[j, LAST]
+    state[j, X] += state[j, V] * dt
+    state[j, LAST] = tc
+    if damping_rate > 0.0:
+        state[j, BATH] *= math.exp(-damping_rate * dt)
+    m_i = masses[i & 1]
+    m_j = masses[j & 1]
+    u = state[i, V] - state[j, V]
+    big_m = m_i + m_j
+    e_tr = 0.5 * (m_i * m_j / big_m) * u * u
+    if i & 1 == 0:
+        t_short, t_long = state[i, BATH], state[j, BATH]
     else:
-        t_short, t_long = bath[j], bath[i]
+        t_short, t_long = state[j, BATH], state[i, BATH]
     eps, beta, used = restitution_coefficient(rule, e_tr, t_short, t_long, epsilon, approx,
                                               exact)  # fmt: skip
     if beta_hist.shape[0] > 0 and beta < np.inf:
         b = int((math.log10(beta) - hist_lo) * hist_inv_width) if beta > 0.0 else 0
         b = min(max(b, 0), beta_hist.shape[0] - 1)
         beta_hist[b] += 1
-    velocity_cm = (mass[i] * v[i] + mass[j] * v[j]) / big_m
-    v[i] = velocity_cm - eps * u * mass[j] / big_m
-    v[j] = velocity_cm + eps * u * mass[i] / big_m
-    new_bath = 0.5 * (bath[i] + bath[j]) + (1.0 - eps * eps) * e_tr / (2.0 * n_modes)
-    bath[i] = new_bath
-    bath[j] = new_bath
+    velocity_cm = (m_i * state[i, V] + m_j * state[j, V]) / big_m
+    state[i, V] = velocity_cm - eps * u * m_j / big_m
+    state[j, V] = velocity_cm + eps * u * m_i / big_m
+    new_bath = 0.5 * (state[i, BATH] + state[j, BATH]) + (1.0 - eps * eps) * e_tr / (2.0 * n_modes)
+    state[i, BATH] = new_bath
+    state[j, BATH] = new_bath
     return used
 
 
-@numba.njit(cache=True, nogil=True)
-def run_events(x, last, v, bath, mass, short, key, tree, size, length, clock, t_stop,
-               max_collisions, n_modes, damping_rate, rule, epsilon, approx, exact, counters,
-               beta_hist, hist_lo, hist_inv_width, collapse_window):  # fmt: skip
+@numba.njit(cache=True, nogil=True, inline="always")
+def _event_loop(state, masses, key, tree, size, length, clock, t_stop, max_collisions, n_modes,
+                damping_rate, rule, epsilon, approx, exact, counters, beta_hist, hist_lo,
+                hist_inv_width, collapse_window):  # fmt: skip
     """Process collisions up to time ``t_stop`` (tournament-tree algorithm).
 
     ``clock[0]`` is the current time; ``counters`` = [collisions, table
@@ -109,7 +121,7 @@ def run_events(x, last, v, bath, mass, short, key, tree, size, length, clock, t_
     is compared with the time: if it is below 1e-12 of it, the collision rate
     has diverged (inelastic collapse, ch. 3.2.2). Returns the status.
     """
-    n = x.shape[0]
+    n = state.shape[0]
     while True:
         pair = tree_top(tree)
         tc = key[pair]
@@ -117,16 +129,16 @@ def run_events(x, last, v, bath, mass, short, key, tree, size, length, clock, t_
             return RUNNING
         if counters[0] >= max_collisions:
             return COLLISION_LIMIT
-        used = _collide(pair, n, tc, x, last, v, bath, mass, short, n_modes, damping_rate, rule,
-                        epsilon, approx, exact, beta_hist, hist_lo, hist_inv_width)  # fmt: skip
+        used = _collide(pair, n, tc, state, masses, n_modes, damping_rate, rule, epsilon, approx,
+                        exact, beta_hist, hist_lo, hist_inv_width)  # fmt: skip
         if not used:
             counters[1] += 1
         clock[0] = tc
         left = pair - 1 if pair > 0 else n - 1
         right = pair + 1 if pair + 1 < n else 0
-        key[pair] = _pair_time(pair, n, length, x, last, v, tc)
-        key[left] = _pair_time(left, n, length, x, last, v, tc)
-        key[right] = _pair_time(right, n, length, x, last, v, tc)
+        key[pair] = _pair_time(pair, n, length, state, tc)
+        key[left] = _pair_time(left, n, length, state, tc)
+        key[right] = _pair_time(right, n, length, state, tc)
         if 0 < pair < n - 1:
             tree_update_range(key, tree, size, left, right)
         else:  # the three leaves wrap around the ring: two runs
@@ -140,26 +152,67 @@ def run_events(x, last, v, bath, mass, short, key, tree, size, length, clock, t_
             clock[1] = tc
 
 
+# One compiled loop per rule: the rule is a constant inside each, so the compiler drops
+# the other rules' code, which otherwise costs two thirds of the time of a collision.
 @numba.njit(cache=True, nogil=True)
-def run_events_scan(x, last, v, bath, mass, short, length, clock, t_stop, max_collisions,
-                    n_modes, rule, epsilon, approx, exact, counters):  # fmt: skip
+def _run_constant(state, masses, key, tree, size, length, clock, t_stop, max_collisions, n_modes,
+                  damping_rate, epsilon, approx, exact, counters, beta_hist, hist_lo,
+                  hist_inv_width, collapse_window):  # fmt: skip
+    return _event_loop(state, masses, key, tree, size, length, clock, t_stop, max_collisions,
+                       n_modes, damping_rate, 0, epsilon, approx, exact, counters, beta_hist,
+                       hist_lo, hist_inv_width, collapse_window)  # fmt: skip
+
+
+@numba.njit(cache=True, nogil=True)
+def _run_approximate(state, masses, key, tree, size, length, clock, t_stop, max_collisions,
+                     n_modes, damping_rate, epsilon, approx, exact, counters, beta_hist, hist_lo,
+                     hist_inv_width, collapse_window):  # fmt: skip
+    return _event_loop(state, masses, key, tree, size, length, clock, t_stop, max_collisions,
+                       n_modes, damping_rate, 1, epsilon, approx, exact, counters, beta_hist,
+                       hist_lo, hist_inv_width, collapse_window)  # fmt: skip
+
+
+@numba.njit(cache=True, nogil=True)
+def _run_exact(state, masses, key, tree, size, length, clock, t_stop, max_collisions, n_modes,
+               damping_rate, epsilon, approx, exact, counters, beta_hist, hist_lo, hist_inv_width,
+               collapse_window):  # fmt: skip
+    return _event_loop(state, masses, key, tree, size, length, clock, t_stop, max_collisions,
+                       n_modes, damping_rate, 2, epsilon, approx, exact, counters, beta_hist,
+                       hist_lo, hist_inv_width, collapse_window)  # fmt: skip
+
+
+_LOOPS = (_run_constant, _run_approximate, _run_exact)  # indexed by rules.RULES
+
+
+def run_events(state, masses, key, tree, size, length, clock, t_stop, max_collisions, n_modes,
+               damping_rate, rule, epsilon, approx, exact, counters, beta_hist, hist_lo,
+               hist_inv_width, collapse_window):  # fmt: skip
+    """Process collisions up to ``t_stop`` with rule ``rule`` (see :func:`_event_loop`)."""
+    return _LOOPS[rule](state, masses, key, tree, size, length, clock, t_stop, max_collisions,
+                        n_modes, damping_rate, epsilon, approx, exact, counters, beta_hist,
+                        hist_lo, hist_inv_width, collapse_window)  # fmt: skip
+
+
+@numba.njit(cache=True, nogil=True)
+def run_events_scan(state, masses, length, clock, t_stop, max_collisions, n_modes, rule, epsilon,
+                    approx, exact, counters):  # fmt: skip
     """The thesis' algorithm (ch. 3.2.1): scan all pairs for the next collision, O(N) each.
 
     Kept as the baseline of ``benchmarks/``; no damping, no collapse check.
     """
-    n = x.shape[0]
+    n = state.shape[0]
     no_hist = np.zeros(0, dtype=np.int64)
     while counters[0] < max_collisions:
         now = clock[0]
         best, best_t = -1, np.inf
         for i in range(n):
-            t = _pair_time(i, n, length, x, last, v, now)
+            t = _pair_time(i, n, length, state, now)
             if t < best_t:
                 best, best_t = i, t
         if best < 0 or best_t > t_stop:
             return RUNNING
-        _collide(best, n, best_t, x, last, v, bath, mass, short, n_modes, 0.0, rule, epsilon,
-                 approx, exact, no_hist, 0.0, 0.0)  # fmt: skip
+        _collide(best, n, best_t, state, masses, n_modes, 0.0, rule, epsilon, approx, exact,
+                 no_hist, 0.0, 0.0)  # fmt: skip
         clock[0] = best_t
         counters[0] += 1
     return COLLISION_LIMIT

@@ -179,9 +179,12 @@ def simulate(n_particles, *, rule, t_max, seed, gamma="4/5", n_modes=DEFAULT_N_M
     rng = np.random.default_rng(seed)
     x, v, bath, mass, short = _initial_state(n, ratio, initial, n_modes, rng)
     _seed_numba(int(rng.integers(2**31)))
-    last = np.zeros(n)
+    # One row per particle: position (at its last collision), time of that
+    # collision, velocity, bath temperature (ring.X, LAST, V, BATH).
+    state = np.ascontiguousarray(np.stack([x, np.zeros(n), v, bath], axis=1))
+    masses = np.array([ratio.period_short, ratio.period_long])
     size, tree, key = tree_arrays(n)
-    init_queue(x, last, v, length, 0.0, key, tree, size)
+    init_queue(state, length, 0.0, key, tree, size)
     clock = np.zeros(2)
     counters = np.zeros(3, dtype=np.int64)
     lo, hi, nb = _BETA_HIST
@@ -195,6 +198,7 @@ def simulate(n_particles, *, rule, t_max, seed, gamma="4/5", n_modes=DEFAULT_N_M
         raise ValueError(f"snapshot_times must lie in [0, t_max = {t_max}]")
     all_times = np.unique(np.concatenate([times, snaps]))
     energy0 = 0.5 * np.sum(mass * v**2) + n_modes * np.sum(bath)
+    del short  # the kernels take the rod type from the particle's parity
 
     series = {k: [] for k in ("kinetic_energy", "bath", "collisions", "momentum", "density")}
     snapshot_state = []
@@ -203,10 +207,10 @@ def simulate(n_particles, *, rule, t_max, seed, gamma="4/5", n_modes=DEFAULT_N_M
     wall0 = last_log = _time.perf_counter()
     recorded = []
     for t_out in all_times:
-        code = run_events(x, last, v, bath, mass, short, key, tree, size, length, clock,
-                          float(t_out), int(max_collisions), int(n_modes), damping_rate,
-                          RULES[rule], float(epsilon), approx, exact, counters, beta_hist, lo,
-                          nb / (hi - lo), collapse_window)  # fmt: skip
+        code = run_events(state, masses, key, tree, size, length, clock, float(t_out),
+                          int(max_collisions), int(n_modes), damping_rate, RULES[rule],
+                          float(epsilon), approx, exact, counters, beta_hist, lo, nb / (hi - lo),
+                          collapse_window)  # fmt: skip
         if code == COLLAPSE:
             status, collapse_time = "inelastic_collapse", float(clock[0])
             log.info("inelastic collapse at t = %.6g after %d collisions", clock[0], counters[0])
@@ -215,6 +219,7 @@ def simulate(n_particles, *, rule, t_max, seed, gamma="4/5", n_modes=DEFAULT_N_M
             status = "collision_limit"
             break
         # State at t_out (positions and baths advanced from each particle's last collision).
+        x, last, v, bath = state.T
         dt = t_out - last
         pos = x + v * dt
         baths = bath * np.exp(-damping_rate * dt) if damping_rate else bath
