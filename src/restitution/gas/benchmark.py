@@ -23,6 +23,40 @@ def _state(n, seed, gamma):
     return x, v, bath, mass, short
 
 
+def _warm_up(approx, exact, rule, gamma, seed):
+    """Compile both kernels before anything is timed."""
+    x, v, bath, mass, _ = _state(8, seed, gamma)
+    state = np.ascontiguousarray(np.stack([x, np.zeros(8), v, bath], axis=1))
+    masses = np.array([mass[0], mass[1]])
+    size, tree, key = tree_arrays(8)
+    init_queue(state, 8.0, 0.0, key, tree, size)
+    counters = np.zeros(3, dtype=np.int64)
+    run_events(
+        state.copy(),
+        masses,
+        key,
+        tree,
+        size,
+        8.0,
+        np.zeros(2),
+        np.inf,
+        10,
+        10,
+        0.0,
+        rule,
+        0.8,
+        approx,
+        exact,
+        counters,
+        np.zeros(0, dtype=np.int64),
+        0.0,
+        0.0,
+        10**15,
+    )
+    run_events_scan(state.copy(), masses, 8.0, np.zeros(2), np.inf, 10, 10, rule, 0.8, approx,
+                    exact, np.zeros(3, dtype=np.int64))  # fmt: skip
+
+
 def benchmark_event_loop(sizes, *, pbeta, gamma="4/5", seed=0, min_seconds=0.5, log=None):
     """Collisions per second of both algorithms with the approximate rule, per N.
 
@@ -36,6 +70,7 @@ def benchmark_event_loop(sizes, *, pbeta, gamma="4/5", seed=0, min_seconds=0.5, 
     exact = simulation._dummy_exact()
     rule = RULES["approximate"]
     rates = {"tree": [], "scan": []}
+    _warm_up(approx, exact, rule, gamma, seed)
     for n in sizes:
         for algorithm in ("tree", "scan"):
             x, v, bath, mass, _ = _state(n, seed, gamma)
