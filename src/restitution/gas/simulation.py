@@ -41,6 +41,21 @@ def _seed_numba(seed):
     np.random.seed(seed)
 
 
+@numba.njit(cache=True, nogil=True)
+def _density_modes(state, t, length, out):
+    """ρ_k(t) = Σ_j e^{i k_n x_j(t)}, k_n = 2πn/L, n = 1 … len(out), by the recurrence
+    e^{i k_{n+1} x} = e^{i k_n x} e^{i k_1 x}: one sine and cosine per particle."""
+    out[:] = 0.0
+    for j in range(state.shape[0]):
+        x = state[j, 0] + state[j, 2] * (t - state[j, 1])
+        phase = 2.0 * np.pi * x / length
+        c, s = math.cos(phase), math.sin(phase)
+        zr, zi = c, s
+        for m in range(out.shape[0]):
+            out[m] += complex(zr, zi)
+            zr, zi = zr * c - zi * s, zr * s + zi * c
+
+
 @functools.lru_cache(maxsize=8)
 def _table(gamma, a, b, form):
     return build_table(gamma, a, b, form=form)
@@ -102,7 +117,8 @@ def _sample_times(t_max, n_log, n_linear):
 def simulate(n_particles, *, rule, t_max, seed, gamma="4/5", n_modes=DEFAULT_N_MODES,
              epsilon=None, pbeta=None, damping_time=None, initial="cold", snapshot_times=(),
              n_log_times=100, n_linear_times=100, max_collisions=10**12,
-             exact_resolution=EXACT_RESOLUTION, log_every_s=10.0):  # fmt: skip
+             exact_resolution=EXACT_RESOLUTION, density_modes=0, sample_interval=None,
+             log_every_s=10.0):  # fmt: skip
     """Simulate N vibrating rods on a ring (thesis ch. 3).
 
     Parameters
@@ -138,6 +154,11 @@ def simulate(n_particles, *, rule, t_max, seed, gamma="4/5", n_modes=DEFAULT_N_M
         Stop (status "collision_limit") after this many collisions.
     exact_resolution : int
         Grid points per unit τ of the exact rule's solver.
+    density_modes : int
+        n_k: record ρ_k(t) = Σ_j exp(i k x_j(t)) for k = 2πn/N, n = 1 … n_k, every
+        ``sample_interval`` (ch. 3.5.1), computed in-run (no trajectories stored).
+    sample_interval : float, optional
+        Δt between density-mode samples (required with ``density_modes``).
 
     Returns
     -------
@@ -196,7 +217,20 @@ def simulate(n_particles, *, rule, t_max, seed, gamma="4/5", n_modes=DEFAULT_N_M
     snaps = np.unique(np.asarray(snapshot_times, dtype=float))
     if np.any(snaps < 0) or np.any(snaps > t_max):
         raise ValueError(f"snapshot_times must lie in [0, t_max = {t_max}]")
-    all_times = np.unique(np.concatenate([times, snaps]))
+    if density_modes:
+        if not (isinstance(density_modes, numbers.Integral) and density_modes >= 1):
+            raise ValueError(f"density_modes must be an integer >= 1 (got {density_modes!r})")
+        if sample_interval is None or not sample_interval > 0:
+            raise ValueError("density_modes needs sample_interval > 0")
+        mode_times = np.arange(0.0, t_max + 0.5 * sample_interval, sample_interval)
+        mode_times = mode_times[mode_times <= t_max]
+    else:
+        mode_times = np.zeros(0)
+    modes = np.zeros((mode_times.size, int(density_modes)), dtype=np.complex128)
+    observed = np.unique(np.concatenate([times, snaps]))
+    all_times = np.unique(np.concatenate([observed, mode_times]))
+    observed_set = set(observed.tolist())
+    mode_index = {float(tm): i for i, tm in enumerate(mode_times)}
     energy0 = 0.5 * np.sum(mass * v**2) + n_modes * np.sum(bath)
     del short  # the kernels take the rod type from the particle's parity
 
@@ -206,6 +240,7 @@ def simulate(n_particles, *, rule, t_max, seed, gamma="4/5", n_modes=DEFAULT_N_M
     collapse_time = np.nan
     wall0 = last_log = _time.perf_counter()
     recorded = []
+    reached = -1.0  # the last time the run got to
     for t_out in all_times:
         code = run_events(state, masses, key, tree, size, length, clock, float(t_out),
                           int(max_collisions), int(n_modes), damping_rate, RULES[rule],
@@ -218,6 +253,11 @@ def simulate(n_particles, *, rule, t_max, seed, gamma="4/5", n_modes=DEFAULT_N_M
         if code == COLLISION_LIMIT:
             status = "collision_limit"
             break
+        reached = t_out
+        if t_out in mode_index:
+            _density_modes(state, float(t_out), length, modes[mode_index[t_out]])
+        if t_out not in observed_set:
+            continue
         # State at t_out (positions and baths advanced from each particle's last collision).
         x, last, v, bath = state.T
         dt = t_out - last
@@ -266,6 +306,20 @@ def simulate(n_particles, *, rule, t_max, seed, gamma="4/5", n_modes=DEFAULT_N_M
         "log10_beta": ("log10_beta", lo + (np.arange(nb) + 0.5) * (hi - lo) / nb, one | {
             "long_name": "log10 beta (bin centre)"}),
     }  # fmt: skip
+    if density_modes:
+        done = modes[: np.searchsorted(mode_times, reached, side="right")]
+        data["density_modes"] = (("time_sample", "k"), done, one | {"long_name":
+            "density modes rho_k(t) = sum_j exp(i k x_j(t))"})  # fmt: skip
+        coords["time_sample"] = (
+            "time_sample",
+            mode_times[: done.shape[0]],
+            {"units": "L sqrt(mu/T0)/N", "long_name": "sampling time of the density modes"},
+        )
+        coords["k"] = (
+            "k",
+            2 * np.pi * np.arange(1, int(density_modes) + 1) / length,
+            {"units": "N/L", "long_name": "wave number k = 2 pi n / N"},
+        )
     if snapshot_state:
         data.update(_snapshot_variables(snapshot_state, mass, length))
         coords["snapshot_time"] = (
@@ -303,6 +357,7 @@ def simulate(n_particles, *, rule, t_max, seed, gamma="4/5", n_modes=DEFAULT_N_M
         "table_fallbacks": int(counters[1]),
         "table_max_cdf_error": np.nan if table is None else table.max_cdf_error,
         "pbeta": "" if pbeta is None else repr(dict(pbeta)),
+        "sample_interval": np.nan if sample_interval is None else float(sample_interval),
         "exact_resolution": int(exact_resolution) if rule == "exact" else 0,
         "stationary_kinetic_energy": float(energy0 / (2 * n_modes + 1)),
     }
