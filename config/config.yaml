@@ -38,3 +38,12 @@ gas:
                       damping_time: 100.0}
   n_modes_sweep: {values: [1, 10, 100], rule: approximate, n_particles: 1000, t_max: 1.0e+4}
   ensemble: {rules: [exact, approximate], seeds: 10, n_particles: 1000, t_max: 2000.0}
+
+dsf:
+  # Ch. 3.5.1: equilibrium gas (approximate rule, baths at equipartition) and the ideal gas
+  # (epsilon = 1, equal masses) at the same temperature and density.
+  n_particles: 10000
+  t_max: 1.0e+5
+  density_modes: 64      # k = 2 pi n / N, n = 1 ... 64
+  sample_interval: 1.0
+  segments: 10

@@ -33,3 +33,10 @@ gas:
                         damping_time: 20.0}
   n_modes_sweep: {values: [1, 10], rule: approximate, n_particles: 50, t_max: 50.0}
   ensemble: {rules: [exact, approximate], seeds: 2, n_particles: 40, t_max: 20.0}
+
+dsf:
+  n_particles: 200
+  t_max: 400.0
+  density_modes: 8
+  sample_interval: 0.5
+  segments: 4

@@ -55,6 +55,16 @@ def check_config(config: Mapping[str, Any]) -> None:
     """Raise :class:`ConfigError` naming the first key whose value is physically invalid."""
     if "pbeta" in config:
         _check_pbeta(config["pbeta"])
+    if "dsf" in config:
+        dsf = config["dsf"]
+        if dsf["n_particles"] % 2:
+            _fail("dsf.n_particles", f"{dsf['n_particles']} must be even (rod types alternate)")
+        samples = int(dsf["t_max"] / dsf["sample_interval"])
+        if samples // dsf["segments"] < 16:
+            _fail("dsf.segments", f"{dsf['segments']} segments of {samples} samples leave fewer "
+                  "than 16 samples per segment; lengthen t_max or use fewer segments")  # fmt: skip
+        if dsf["density_modes"] > dsf["n_particles"] // 2:
+            _fail("dsf.density_modes", f"must be <= n_particles/2 = {dsf['n_particles'] // 2}")
     if "gas" in config:
         _check_gas(config["gas"])
         ratios = [parse_gamma(g) for g in config.get("pbeta", {}).get("gammas", [])]

@@ -7,7 +7,7 @@ description: >
   here together with its rules file.
 type: object
 additionalProperties: false
-required: [run_name, base_seed, pbeta, gas]
+required: [run_name, base_seed, pbeta, gas, dsf]
 properties:
   run_name:
     type: string
@@ -179,6 +179,17 @@ properties:
           seeds: {type: integer, minimum: 1, description: Runs per rule.}
           n_particles: {type: integer, minimum: 2, description: Number of rods (even).}
           t_max: {type: number, exclusiveMinimum: 0, description: End time.}
+  dsf:
+    type: object
+    description: "Ch. 3.5.1: dynamic structure factor of the equilibrium gas and of the ideal gas."
+    additionalProperties: false
+    required: [n_particles, t_max, density_modes, sample_interval, segments]
+    properties:
+      n_particles: {type: integer, minimum: 2, description: Number of rods (even).}
+      t_max: {type: number, exclusiveMinimum: 0, description: Length of each run.}
+      density_modes: {type: integer, minimum: 1, description: "Modes k = 2 pi n / N, n = 1 ... this."}
+      sample_interval: {type: number, exclusiveMinimum: 0, description: Time between samples of rho_k.}
+      segments: {type: integer, minimum: 1, description: Segments averaged in the Welch estimate.}
 $defs:
   gas_run:
     type: object
