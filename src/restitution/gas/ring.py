@@ -29,7 +29,7 @@ import numba
 import numpy as np
 
 from .queue import tree_build, tree_top, tree_update_range
-from .rules import restitution_coefficient
+from .rules import APPROXIMATE, CONSTANT, approximate_rule, exact_rule
 
 __all__ = ["RUNNING", "COLLAPSE", "COLLISION_LIMIT", "run_events", "run_events_scan"]
 
@@ -94,8 +94,12 @@ def _collide(i, n, tc, state, masses, n_modes, damping_rate, rule, epsilon, appr
         t_short, t_long = state[i, BATH], state[j, BATH]
     else:
         t_short, t_long = state[j, BATH], state[i, BATH]
-    eps, beta, used = restitution_coefficient(rule, e_tr, t_short, t_long, epsilon, approx,
-                                              exact)  # fmt: skip
+    if rule == CONSTANT:
+        eps, beta, used = epsilon, np.inf, True
+    elif rule == APPROXIMATE:
+        eps, beta, used = approximate_rule(e_tr, t_short, t_long, approx)
+    else:
+        eps, beta, used = exact_rule(e_tr, t_short, t_long, exact)
     if beta_hist.shape[0] > 0 and beta < np.inf:
         b = int((math.log10(beta) - hist_lo) * hist_inv_width) if beta > 0.0 else 0
         b = min(max(b, 0), beta_hist.shape[0] - 1)
