@@ -24,7 +24,13 @@ import math
 import numba
 import numpy as np
 
-__all__ = ["bridge_covariance", "bridge_step_sd", "periodic_bridge", "periodic_bridge_reference"]
+__all__ = [
+    "bridge_covariance",
+    "bridge_step_sd",
+    "free_approach",
+    "periodic_bridge",
+    "periodic_bridge_reference",
+]
 
 
 def bridge_covariance(tau, period, beta):
@@ -78,3 +84,32 @@ def periodic_bridge_reference(z, step_sd):
     z = np.asarray(z, dtype=float)
     increments = step_sd * (z - z.mean())
     return np.concatenate([[0.0], np.cumsum(increments)[:-1]])
+
+
+@numba.njit(cache=True, nogil=True)
+def free_approach(q_short, q_long, step, stride, out):
+    """F_j = (j·stride) Δτ + q₁[j] + q₂[j] over one period p + s; returns max F.
+
+    The free approach τ − τ₀ + q(τ) of eq. (2.18) up to a constant, at every
+    ``stride``-th point of the grid of spacing ``step`` (``q_*`` sampled at those
+    points, periodic). Written as (j·stride)·Δτ so that a coarse grid's values are
+    bit for bit the fine grid's at the same times.
+    """
+    n_short = q_short.shape[0]
+    n_long = q_long.shape[0]
+    i1 = 0
+    i2 = 0
+    top = -np.inf
+    for j in range(out.shape[0]):
+        f = (j * stride) * step + q_short[i1] + q_long[i2]
+        out[j] = f
+        if f > top:
+            top = f
+        # Wrapping counters instead of j % n: integer division dominates otherwise.
+        i1 += 1
+        if i1 == n_short:
+            i1 = 0
+        i2 += 1
+        if i2 == n_long:
+            i2 = 0
+    return top

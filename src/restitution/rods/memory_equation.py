@@ -57,7 +57,7 @@ import numba
 import numpy as np
 
 from . import refinement
-from .bridges import bridge_step_sd, periodic_bridge
+from .bridges import bridge_step_sd, free_approach, periodic_bridge
 from .ratios import LengthRatio, parse_gamma
 
 __all__ = [
@@ -179,29 +179,6 @@ def _check_n(n) -> int:
 
 
 @numba.njit(cache=True, nogil=True)
-def _free_approach(q_short, q_long, step, out):
-    """F_j = j Δτ + q₁(jΔτ) + q₂(jΔτ) over one period p + s; returns max F."""
-    n_short = q_short.shape[0]
-    n_long = q_long.shape[0]
-    i1 = 0
-    i2 = 0
-    top = -np.inf
-    for j in range(out.shape[0]):
-        f = j * step + q_short[i1] + q_long[i2]
-        out[j] = f
-        if f > top:
-            top = f
-        # Wrapping counters instead of j % n: integer division dominates otherwise.
-        i1 += 1
-        if i1 == n_short:
-            i1 = 0
-        i2 += 1
-        if i2 == n_long:
-            i2 = 0
-    return top
-
-
-@numba.njit(cache=True, nogil=True)
 def _contact_start(free, top, period, u):
     """Grid index of the first passage of a level uniform modulo the period.
 
@@ -271,7 +248,7 @@ def _solve_window(free, start, period, n_short, n_long, w, memory_short, memory_
 @numba.njit(cache=True, nogil=True)
 def _solve_bridges(q_short, q_long, u, grid_step, period, free, w, memory_short, memory_long):
     """ε from given bridge values q₁, q₂ on the fine grid (the plain-grid solver)."""
-    top = _free_approach(q_short, q_long, grid_step, free)
+    top = free_approach(q_short, q_long, grid_step, 1, free)
     start = _contact_start(free, top, period, u)
     eps = _solve_window(
         free, start, period, q_short.shape[0], q_long.shape[0], w, memory_short, memory_long

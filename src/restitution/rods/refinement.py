@@ -36,7 +36,7 @@ import math
 import numba
 import numpy as np
 
-from .bridges import periodic_bridge
+from .bridges import free_approach, periodic_bridge
 
 __all__ = ["counter_normal", "fill_all_phase_cells"]
 
@@ -160,6 +160,19 @@ def _ensure(cache, have, coarse, cell, m, step_sd, key, stream, bridge_factor):
 
 
 @numba.njit(cache=True, nogil=True, inline="always")
+def _refine_cell(c, f1, have1, q1c, f2, have2, q2c, m, sd_short, sd_long, key, bridge_factor):
+    """Make sure the fine values of both bridges exist in absolute coarse cell c.
+
+    Returns the phase cells (c mod n₁, c mod n₂) that index them.
+    """
+    a1 = c % q1c.shape[0]
+    a2 = c % q2c.shape[0]
+    _ensure(f1, have1, q1c, a1, m, sd_short, key, 0, bridge_factor)
+    _ensure(f2, have2, q2c, a2, m, sd_long, key, 1, bridge_factor)
+    return a1, a2
+
+
+@numba.njit(cache=True, nogil=True, inline="always")
 def _may_exceed(level, a, b, crit):
     """Could a Brownian bridge from a to b exceed ``level`` with probability > tolerance?"""
     if a >= level or b >= level:
@@ -185,29 +198,14 @@ def _solve_refined(zc_short, zc_long, u, key, sd_short, sd_long, fine_step, m, p
     have2[:] = False
 
     # Free approach F = τ + q₁ + q₂ at the coarse points of one period.
-    i1 = 0
-    i2 = 0
-    top = -np.inf
-    for c in range(npc):
-        f = (c * m) * fine_step + q1c[i1] + q2c[i2]
-        free_c[c] = f
-        if f > top:
-            top = f
-        i1 += 1
-        if i1 == n1c:
-            i1 = 0
-        i2 += 1
-        if i2 == n2c:
-            i2 = 0
+    top = free_approach(q1c, q2c, fine_step, m, free_c[:npc])
     free_c[npc] = free_c[0] + period
 
     # Fine maximum of F over the period: refine only cells that could exceed it.
     for c in range(npc):
         if _may_exceed(top, free_c[c], free_c[c + 1], crit):
-            a1 = c % n1c
-            a2 = c % n2c
-            _ensure(f1, have1, q1c, a1, m, sd_short, key, 0, bridge_factor)
-            _ensure(f2, have2, q2c, a2, m, sd_long, key, 1, bridge_factor)
+            a1, a2 = _refine_cell(c, f1, have1, q1c, f2, have2, q2c, m, sd_short, sd_long, key,
+                                  bridge_factor)  # fmt: skip
             for o in range(1, m):
                 f = (c * m + o) * fine_step + f1[a1, o] + f2[a2, o]
                 if f > top:
@@ -223,10 +221,8 @@ def _solve_refined(zc_short, zc_long, u, key, sd_short, sd_long, fine_step, m, p
             f0 = free_c[c]
             break
         if _may_exceed(level, free_c[c], free_c[c + 1], crit):
-            a1 = c % n1c
-            a2 = c % n2c
-            _ensure(f1, have1, q1c, a1, m, sd_short, key, 0, bridge_factor)
-            _ensure(f2, have2, q2c, a2, m, sd_long, key, 1, bridge_factor)
+            a1, a2 = _refine_cell(c, f1, have1, q1c, f2, have2, q2c, m, sd_short, sd_long, key,
+                                  bridge_factor)  # fmt: skip
             for o in range(1, m):
                 f = (c * m + o) * fine_step + f1[a1, o] + f2[a2, o]
                 if f >= level:
@@ -293,10 +289,8 @@ def _solve_refined(zc_short, zc_long, u, key, sd_short, sd_long, fine_step, m, p
                 continue
         refined[kappa] = True
         n_refined += 1
-        a1 = c % n1c
-        a2 = c % n2c
-        _ensure(f1, have1, q1c, a1, m, sd_short, key, 0, bridge_factor)
-        _ensure(f2, have2, q2c, a2, m, sd_long, key, 1, bridge_factor)
+        a1, a2 = _refine_cell(c, f1, have1, q1c, f2, have2, q2c, m, sd_short, sd_long, key,
+                              bridge_factor)  # fmt: skip
         w_f[kappa, o_lo] = w_run
         for o in range(o_lo + 1, o_hi + 1):
             f = (c * m + o) * fine_step + f1[a1, o] + f2[a2, o]
