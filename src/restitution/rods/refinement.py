@@ -160,6 +160,23 @@ def _ensure(cache, have, coarse, cell, m, step_sd, key, stream, bridge_factor):
 
 
 @numba.njit(cache=True, nogil=True, inline="always")
+def _coarse_memory(s_c, w_c, point, shift):
+    """Running memory sum at coarse point ``point``: S(point − shift) + w(point − shift)."""
+    if point >= shift:
+        return s_c[point - shift] + w_c[point - shift]
+    return 0.0
+
+
+@numba.njit(cache=True, nogil=True, inline="always")
+def _g_right(c, wrap, free_c, f0, npc, period):
+    """g at the right coarse point of absolute cell c (the plain grid's value, bit for bit)."""
+    c_right = c + 1
+    if c_right >= npc:
+        return (free_c[c_right - npc] - f0) + (wrap + period)
+    return (free_c[c_right] - f0) + wrap
+
+
+@numba.njit(cache=True, nogil=True, inline="always")
 def _refine_cell(c, f1, have1, q1c, f2, have2, q2c, m, sd_short, sd_long, key, bridge_factor):
     """Make sure the fine values of both bridges exist in absolute coarse cell c.
 
@@ -246,12 +263,8 @@ def _solve_refined(zc_short, zc_long, u, key, sd_short, sd_long, fine_step, m, p
     for kappa in range(npc + 1):
         # Coarse point κ: its w is the running maximum so far; its memory sums.
         w_c[kappa] = w_run
-        s1 = 0.0
-        if kappa >= n1cc:
-            s1 = s1_c[kappa - n1cc] + w_c[kappa - n1cc]
-        s2 = 0.0
-        if kappa >= n2cc:
-            s2 = s2_c[kappa - n2cc] + w_c[kappa - n2cc]
+        s1 = _coarse_memory(s1_c, w_c, kappa, n1cc)
+        s2 = _coarse_memory(s2_c, w_c, kappa, n2cc)
         s1_c[kappa] = s1
         s2_c[kappa] = s2
         if kappa == npc and o_start == 0:
@@ -267,22 +280,13 @@ def _solve_refined(zc_short, zc_long, u, key, sd_short, sd_long, fine_step, m, p
         # g at the cell's right coarse point (needed in both branches when full).
         if full:
             g_left = (free_c[c] - f0) + wrap
-            c_right = c + 1
-            wrap_right = wrap
-            if c_right >= npc:
-                c_right -= npc
-                wrap_right = wrap + period
-            g_right = (free_c[c_right] - f0) + wrap_right
+            g_right = _g_right(c, wrap, free_c, f0, npc, period)
             threshold = w_run + s1 + s2
             if not _may_exceed(threshold, g_left, g_right, crit):
                 refined[kappa] = False
                 # Only the right end: its memory sums are those of coarse point κ + 1.
-                m1 = 0.0
-                if kappa + 1 >= n1cc:
-                    m1 = s1_c[kappa + 1 - n1cc] + w_c[kappa + 1 - n1cc]
-                m2 = 0.0
-                if kappa + 1 >= n2cc:
-                    m2 = s2_c[kappa + 1 - n2cc] + w_c[kappa + 1 - n2cc]
+                m1 = _coarse_memory(s1_c, w_c, kappa + 1, n1cc)
+                m2 = _coarse_memory(s2_c, w_c, kappa + 1, n2cc)
                 h = g_right - m1 - m2
                 if h > w_run:
                     w_run = h
@@ -296,18 +300,9 @@ def _solve_refined(zc_short, zc_long, u, key, sd_short, sd_long, fine_step, m, p
             f = (c * m + o) * fine_step + f1[a1, o] + f2[a2, o]
             if o == m:
                 # The right coarse point; same value as the plain grid's free[j].
-                c_right = c + 1
-                wrap_right = wrap
-                if c_right >= npc:
-                    c_right -= npc
-                    wrap_right = wrap + period
-                g = (free_c[c_right] - f0) + wrap_right
-                m1 = 0.0
-                if kappa + 1 >= n1cc:
-                    m1 = s1_c[kappa + 1 - n1cc] + w_c[kappa + 1 - n1cc]
-                m2 = 0.0
-                if kappa + 1 >= n2cc:
-                    m2 = s2_c[kappa + 1 - n2cc] + w_c[kappa + 1 - n2cc]
+                g = _g_right(c, wrap, free_c, f0, npc, period)
+                m1 = _coarse_memory(s1_c, w_c, kappa + 1, n1cc)
+                m2 = _coarse_memory(s2_c, w_c, kappa + 1, n2cc)
             else:
                 g = (f - f0) + wrap
                 m1 = _memory(w_c, w_f, refined, kappa, o, n1cc, o_start)
