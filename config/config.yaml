@@ -47,3 +47,12 @@ dsf:
   density_modes: 64      # k = 2 pi n / N, n = 1 ... 64
   sample_interval: 1.0
   segments: 10
+  sound:
+    # Time-domain fit of F(k, t) (gas/brillouin.py). k_max keeps the modes n <= 25 at
+    # N = 10^4, where k times the mean free path (~2) is below 0.03 and the dispersion of
+    # omega_s/k is below the noise; a mode counts only if the run spans >= min_periods of
+    # its periods. blocks: batch means for the per-k errors.
+    k_max: 0.016
+    fit_periods: 6
+    min_periods: 10
+    blocks: 4

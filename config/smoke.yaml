@@ -40,3 +40,4 @@ dsf:
   density_modes: 8
   sample_interval: 0.5
   segments: 4
+  sound: {k_max: 1.0, fit_periods: 6, min_periods: 1, blocks: 2}

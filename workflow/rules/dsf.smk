@@ -24,7 +24,7 @@ rule dsf_run:
 
 
 rule dsf_spectra:
-    """S(k, omega), S(k), Brillouin fits, sound speed and width exponent."""
+    """S(k, omega), S(k) and the f-sum rule of both systems."""
     input:
         [f"{RESULTS}/dsf/{name}.nc" for name in DSF_RUNS],
     output:
@@ -36,13 +36,30 @@ rule dsf_spectra:
         "../scripts/dsf_spectra.py"
 
 
-DSF_FIGURES = ["fig_3_10", "fig_3_11", "fig_3_12", "dsf_width", "dsf_static"]
+rule dsf_sound:
+    """Sound speed, attenuation, Rayleigh weight from F(k, t); convergence and cost."""
+    input:
+        f"{RESULTS}/dsf/vibrating.nc",
+    output:
+        f"{RESULTS}/dsf/sound.nc",
+    log:
+        f"{RESULTS}/logs/dsf_sound.log",
+    threads: 1
+    resources:
+        mem_mb=4000,
+    script:
+        "../scripts/dsf_sound.py"
+
+
+DSF_FIGURES = ["fig_3_10", "fig_3_11", "fig_3_12", "dsf_width", "dsf_static", "dsf_fkt",
+               "dsf_convergence"]  # fmt: skip
 
 
 rule dsf_figure:
     input:
         runs=[f"{RESULTS}/dsf/{name}.nc" for name in DSF_RUNS],
         spectra=f"{RESULTS}/dsf/spectra.nc",
+        sound=f"{RESULTS}/dsf/sound.nc",
     output:
         report(
             f"{RESULTS}/figures/{{figure}}.png",

@@ -88,8 +88,8 @@ rule gas_ensemble_summary:
         "../scripts/gas_ensemble_summary.py"
 
 
-GAS_FIGURES = ["fig_3_1", "fig_3_2", "fig_3_3", "fig_3_4", "fig_3_8", "fig_3_13", "fig_3_14",
-               "gas_n_modes", "gas_ensemble"]  # fmt: skip
+GAS_FIGURES = ["fig_3_1", "fig_3_2", "fig_3_3", "fig_3_4", "fig_3_5", "fig_3_6", "fig_3_7",
+               "fig_3_8", "fig_3_9", "fig_3_13", "fig_3_14", "gas_n_modes", "gas_ensemble"]  # fmt: skip
 
 
 rule gas_figure:

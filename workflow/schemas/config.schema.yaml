@@ -183,13 +183,23 @@ properties:
     type: object
     description: "Ch. 3.5.1: dynamic structure factor of the equilibrium gas and of the ideal gas."
     additionalProperties: false
-    required: [n_particles, t_max, density_modes, sample_interval, segments]
+    required: [n_particles, t_max, density_modes, sample_interval, segments, sound]
     properties:
       n_particles: {type: integer, minimum: 2, description: Number of rods (even).}
       t_max: {type: number, exclusiveMinimum: 0, description: Length of each run.}
       density_modes: {type: integer, minimum: 1, description: "Modes k = 2 pi n / N, n = 1 ... this."}
       sample_interval: {type: number, exclusiveMinimum: 0, description: Time between samples of rho_k.}
       segments: {type: integer, minimum: 1, description: Segments averaged in the Welch estimate.}
+      sound:
+        type: object
+        description: Time-domain hydrodynamic fit of F(k, t) and the sound speed.
+        additionalProperties: false
+        required: [k_max, fit_periods, min_periods, blocks]
+        properties:
+          k_max: {type: number, exclusiveMinimum: 0, description: Largest k used for the sound speed.}
+          fit_periods: {type: number, exclusiveMinimum: 0, description: Fitted lag window in sound periods.}
+          min_periods: {type: number, minimum: 0, description: Sound periods a run must span for a mode to count.}
+          blocks: {type: integer, minimum: 2, description: Blocks of the run for batch-means errors per k.}
 $defs:
   gas_run:
     type: object

@@ -7,13 +7,15 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from matplotlib.colors import LogNorm  # noqa: E402
 
+from restitution.gas.brillouin import sound_mode_model  # noqa: E402
 from restitution.io import read_dataset, save_figure  # noqa: E402
 
 runs = {("elastic" if r.attrs["gamma"] == "1/1" else "vibrating"): r
         for r in (read_dataset(p) for p in snakemake.input.runs)}  # noqa: F821  # fmt: skip
 sp = read_dataset(snakemake.input.spectra)  # noqa: F821
+snd = read_dataset(snakemake.input.sound)  # noqa: F821
 FIGURE = snakemake.wildcards.figure  # noqa: F821
-A = sp.attrs
+S = snd.attrs
 
 
 def fig_3_10(fig):
@@ -44,40 +46,89 @@ def fig_3_11(fig):
 
 def fig_3_12(fig):
     ax = fig.subplots()
-    v = sp.sel(system="vibrating")
-    used = v.used_for_sound_speed.values.astype(bool)
-    k = sp.k.values
-    ax.errorbar(k[used], v.omega_peak[used], yerr=v.omega_peak_err[used], fmt="o", ms=3,
-                label="Brillouin peak (fit)")  # fmt: skip
-    ax.plot(k[~used], v.omega_peak[~used], "x", color="0.6", label="not resolved")
+    used = snd.used_for_sound_speed.values.astype(bool)
+    k = snd.k.values
+    ax.errorbar(k[used], snd.sound_frequency[used], yerr=snd.sound_frequency_err[used],
+                fmt="o", ms=3, label=r"$\omega_s$ from F(k, t)")  # fmt: skip
+    ax.plot(k[~used], snd.sound_frequency[~used], "x", color="0.6", label="not used")
     kk = np.linspace(0, k.max(), 50)
-    ax.plot(kk, A["vibrating_adiabatic_sound_speed"] * kk, "k-", lw=0.8, label="adiabatic")
-    ax.plot(kk, A["vibrating_isothermal_sound_speed"] * kk, "k--", lw=0.8, label="isothermal")
+    ax.plot(kk, S["adiabatic_sound_speed"] * kk, "k-", lw=0.8, label="adiabatic")
+    ax.plot(kk, S["isothermal_sound_speed"] * kk, "k--", lw=0.8, label="isothermal")
     ax.plot(kk, np.sqrt(0.5) * kk, ":", color="C3", lw=0.8, label=r"thesis $\sqrt{1/2}$")
     ax.set_xlabel("k")
     ax.set_ylabel(r"$\omega_{max}$")
-    ax.set_title(f"Fig. 3.12: c_s = {A['vibrating_sound_speed']:.4f} ± "
-                 f"{A['vibrating_sound_speed_err']:.4f}", fontsize=10)  # fmt: skip
+    ax.set_title(f"Fig. 3.12: c_s = {S['sound_speed']:.4f} ± {S['sound_speed_err']:.4f} "
+                 f"(adiabatic {S['adiabatic_sound_speed']:.4f})", fontsize=10)  # fmt: skip
     ax.legend(fontsize=8, frameon=False)
 
 
 def dsf_width(fig):
     ax = fig.subplots()
-    v = sp.sel(system="vibrating")
-    used = v.used_for_sound_speed.values.astype(bool)
-    k = sp.k.values
-    ax.errorbar(k[used], v.width[used], yerr=v.width_err[used], fmt="o", ms=3, label="width Γ")
-    if used.any():
-        k0, g0 = k[used][0], float(v.width[used][0])
-        ax.loglog(k[used], g0 * (k[used] / k0) ** 2, "k--", lw=0.8, label=r"$\propto k^2$")
-        ax.loglog(k[used], g0 * (k[used] / k0) ** 1.5, "k:", lw=0.8, label=r"$\propto k^{3/2}$")
+    used = snd.used_for_sound_speed.values.astype(bool)
+    k = snd.k.values
+    ax.errorbar(k, snd.attenuation, yerr=snd.attenuation_err, fmt="o", ms=3, color="0.6",
+                label="Γ, all k")  # fmt: skip
+    ax.errorbar(k[used], snd.attenuation[used], yerr=snd.attenuation_err[used], fmt="o", ms=3,
+                label="Γ, k used")  # fmt: skip
+    good = used & (snd.attenuation.values > 0)
+    if good.any():
+        # Both guides through the geometric mean of the used points.
+        k0, g0 = np.exp(np.log(k[good]).mean()), np.exp(np.log(snd.attenuation.values[good]).mean())
+        ax.plot(k, g0 * (k / k0) ** 2, "k--", lw=0.8, label=r"$\propto k^2$ (linear)")
+        ax.plot(k, g0 * (k / k0) ** 1.5, "k:", lw=0.8, label=r"$\propto k^{3/2}$ (KPZ)")
     ax.set_xscale("log")
     ax.set_yscale("log")
     ax.set_xlabel("k")
     ax.set_ylabel(r"$\Gamma$")
-    ax.set_title(f"Brillouin width: exponent {A['vibrating_width_exponent']:.3f} ± "
-                 f"{A['vibrating_width_exponent_err']:.3f}", fontsize=10)  # fmt: skip
+    ax.set_title(f"Brillouin width: exponent {S['width_exponent']:.3f} ± "
+                 f"{S['width_exponent_err']:.3f} over the k used", fontsize=10)  # fmt: skip
     ax.legend(fontsize=8, frameon=False)
+
+
+def dsf_fkt(fig):
+    ax = fig.subplots()
+    f = snd.intermediate_scattering_function
+    lag = f.lag.values
+    model = sound_mode_model(lag, snd).values
+    picks = sorted({1, max(1, snd.sizes["k"] // 8), max(1, snd.sizes["k"] // 3)})
+    for n in picks:
+        i = n - 1
+        line = ax.plot(lag, f[i] / f[i, 0], lw=0.6, label=f"k = {float(f.k[i]):.4g}")
+        ax.plot(lag, model[i], "--", lw=0.8, color=line[0].get_color())
+    ax.set_xlim(0, min(lag[-1], 6 * 2 * np.pi / float(snd.sound_frequency[picks[0] - 1])))
+    ax.set_xlabel("t")
+    ax.set_ylabel("F(k, t) / S(k)")
+    ax.set_title("intermediate scattering function (dashed: hydrodynamic fit)", fontsize=10)
+    ax.legend(fontsize=8, frameon=False)
+
+
+def dsf_convergence(fig):
+    ax1, ax2 = fig.subplots(1, 2)
+    c_ad = S["adiabatic_sound_speed"]
+    cost = snd.cost_by_length.values
+    rel_err = snd.speed_err_by_length.values / c_ad
+    dev = np.abs(snd.speed_by_length.values / c_ad - 1)
+    ax1.loglog(cost, rel_err, "o-", label="statistical error of c_s")
+    ax1.loglog(cost, dev, "s--", label="|c_s / adiabatic − 1|")
+    ax1.axhline(0.01, color="k", lw=0.6, ls=":", label="1 %")
+    ax1.axhline(1 - S["isothermal_sound_speed"] / c_ad, color="C3", lw=0.6, ls=":",
+                label="isothermal offset")  # fmt: skip
+    top = ax1.secondary_xaxis("top", functions=(lambda c: c / cost[0] * float(
+        snd.run_length[0]), lambda t: t / float(snd.run_length[0]) * cost[0]))  # fmt: skip
+    top.set_xlabel("run length t")
+    ax1.set_xlabel("cost (s, one core)")
+    ax1.legend(fontsize=7, frameon=False)
+    ax2.errorbar(snd.run_length, snd.speed_by_length, yerr=snd.speed_err_by_length, fmt="o-",
+                 ms=3, label="run length")  # fmt: skip
+    ax2.axhline(c_ad, color="k", lw=0.8, label="adiabatic")
+    ax2.axhline(S["isothermal_sound_speed"], color="k", lw=0.8, ls="--", label="isothermal")
+    ax2.set_xscale("log")
+    ax2.set_xlabel("run length t")
+    ax2.set_ylabel("c_s")
+    pairs = zip(snd.sample_stride.values, snd.speed_by_stride.values, strict=True)
+    strides = ", ".join(f"{int(s)}: {float(c):.4f}" for s, c in pairs)
+    ax2.set_title(f"sampling stride → c_s: {strides}", fontsize=8)
+    ax2.legend(fontsize=7, frameon=False)
 
 
 def dsf_static(fig):
@@ -91,6 +142,7 @@ def dsf_static(fig):
     ax.legend(fontsize=8, frameon=False)
 
 
-fig = plt.figure(figsize=(11 if FIGURE == "fig_3_11" else 7, 4.5), layout="constrained")
+fig = plt.figure(figsize=(11 if FIGURE in ("fig_3_11", "dsf_convergence") else 7, 4.5),
+                 layout="constrained")  # fmt: skip
 globals()[FIGURE](fig)
 save_figure(fig, snakemake.output[0])  # noqa: F821

@@ -116,6 +116,58 @@ def fig_3_4(fig):
         ax.set_title(f"Fig. 3.4: t = {float(ds.snapshot_time[k]):g}, {label(ds)}", fontsize=9)
 
 
+def fig_3_5(fig):
+    ds = pick("exact")
+    ax = fig.subplots()
+    k = ds.snapshot_time.size - 1  # the thesis shows a late, strongly clustered state
+    ax.plot(ds.x, ds.snapshot_density[k], "-", color="k", label="density")
+    ax.set_xlabel("x")
+    ax.set_ylabel("particles per unit length")
+    twin = ax.twinx()
+    twin.plot(ds.x, ds.local_kinetic_energy[k], "--", color="C3", label="local kinetic energy")
+    twin.set_ylabel("kinetic energy per particle", color="C3")
+    rho = ds.snapshot_density[k].values
+    e = ds.local_kinetic_energy[k].values
+    ok = np.isfinite(e) & (rho > 0)
+    r = np.corrcoef(rho[ok], e[ok])[0, 1]
+    ax.set_title(f"Fig. 3.5: t = {float(ds.snapshot_time[k]):g}, {label(ds)}; "
+                 f"correlation coefficient {r:.2f}", fontsize=10)  # fmt: skip
+
+
+def fig_3_6(fig):
+    ds = pick("exact")
+    ax = fig.subplots()
+    k = 0  # the thesis' t = 14 000
+    v = ds.velocity_bin.values
+    cluster = f"largest cluster ({int(ds.cluster_size[k])} particles)"
+    for var, marker, what in (("velocity_distribution", "o", "all particles"),
+                              ("cluster_velocity_distribution", "^", cluster)):  # fmt: skip
+        p = ds[var][k].values
+        ax.semilogy(v, np.where(p > 0, p, np.nan), marker, ms=3, ls="none", label=what)
+        var_v = np.sum(p * v**2) / np.sum(p)
+        ax.semilogy(v, np.exp(-(v**2) / (2 * var_v)) / np.sqrt(2 * np.pi * var_v), "-",
+                    lw=0.7, color=ax.lines[-1].get_color())  # fmt: skip
+    ax.set_xlabel("v")
+    ax.set_ylabel("probability density")
+    ax.legend(fontsize=8, frameon=False)
+    ax.set_title(f"Fig. 3.6: t = {float(ds.snapshot_time[k]):g}, {label(ds)}; "
+                 "lines: Gaussians of the same variance", fontsize=10)  # fmt: skip
+
+
+def fig_3_7(fig):
+    ds = pick("exact")
+    ax = fig.subplots()
+    ax.loglog(ds.distance, ds.pair_correlation[0], "o-", ms=2)
+    ax.set_xlabel("x")
+    ax.set_ylabel("g(x)")
+    ax.set_title(f"Fig. 3.7: pair correlation, t = {float(ds.snapshot_time[0]):g}, {label(ds)}",
+                 fontsize=10)  # fmt: skip
+
+
+def fig_3_9(fig):
+    space_time(fig, pick("approximate"), "Fig. 3.9")
+
+
 def fig_3_8(fig):
     ax = fig.subplots()
     for ds, lw in ((pick("exact"), 0.8), (pick("approximate"), 2.0)):

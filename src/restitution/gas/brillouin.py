@@ -1,10 +1,16 @@
-"""The Brillouin line of S(k, ω): peak position, width, sound speed (thesis ch. 3.5.1).
+"""The Brillouin line: sound speed, attenuation, Rayleigh weight (thesis ch. 3.5.1).
 
-Linear hydrodynamics gives, for c_p/c_v → 1 (no Rayleigh line), a damped sound
-mode: S(k, ω) ∝ Γ ω₀² / ((ω² − ω₀²)² + Γ² ω²), a damped harmonic oscillator
-(DHO) with ω₀ = c_s k and width Γ. Each k's spectrum is symmetrised,
-(S(k, ω) + S(k, −ω))/2, and fitted for ω > 0 by weighted least squares, the
-Welch estimate's relative error being 1/√(segments).
+:func:`fit_sound_modes` fits linear hydrodynamics to the intermediate scattering
+function F(k, t) in the time domain; its Fourier transform is the standard
+three-line S(k, ω) (two Brillouin Lorentzians at ±ω_s of full width Γ with their
+asymmetric correction, and a Rayleigh line; Hansen & McDonald, ch. 8). The time
+domain needs no window and no frequency grid, so it resolves the smallest k,
+whose Brillouin line spans only a few bins of a Welch spectrum; a single damped
+oscillator fitted to Welch spectra instead puts ω₀ 8–20 % low, because it has
+to absorb the Rayleigh weight and the asymmetric term (README).
+:func:`sound_speed` turns the fits into c_s, with an error from the scatter over
+independent modes, and the exponent of Γ ∝ k^α; :func:`block_fits` repeats the
+fit on consecutive blocks of the run for per-k errors (batch means).
 
 The adiabatic sound speed of the run's mixture (per particle c_v = 1/2 + N_mod,
 c_p = c_v + 1, mean mass ⟨m⟩ = (Γ₁ + Γ₂)/2, p = ρ T):
@@ -21,7 +27,8 @@ import numpy as np
 import xarray as xr
 from scipy import optimize
 
-__all__ = ["adiabatic_sound_speed", "fit_brillouin", "fit_sound_speed"]
+__all__ = ["adiabatic_sound_speed", "block_fits", "fit_sound_modes", "sound_mode_model",
+           "sound_speed"]  # fmt: skip
 
 
 def adiabatic_sound_speed(temperature, n_modes, gamma_value):
@@ -31,85 +38,137 @@ def adiabatic_sound_speed(temperature, n_modes, gamma_value):
     return np.sqrt(gamma_ad * temperature / mean_mass), np.sqrt(temperature / mean_mass)
 
 
-def _dho(omega, amplitude, omega0, width):
-    return amplitude * width * omega0**2 / ((omega**2 - omega0**2) ** 2 + (width * omega) ** 2)
+def _sound_mode(t, amplitude, omega, width, asymmetry, heat_rate):
+    """F(k, t)/S(k) of linear hydrodynamics: sound pair plus heat (Rayleigh) mode."""
+    decay = np.exp(-0.5 * width * t)
+    return (amplitude * decay * np.cos(omega * t) + asymmetry * decay * np.sin(omega * t)
+            + (1 - amplitude) * np.exp(-heat_rate * t))  # fmt: skip
 
 
-def fit_brillouin(skw, *, segments):
-    """DHO fit of every k: peak ω₀, width Γ, amplitude, with standard errors.
+def fit_sound_modes(fkt, *, speed_guess, periods=6.0):
+    """Fit linear hydrodynamics to F(k, t) at every k (time domain, no window).
 
-    Returns an :class:`xarray.Dataset` over ``k``; rows whose fit fails are NaN.
+    F(k, t)/S(k) = A e^{−Γt/2} [cos ω_s t + B sin ω_s t] + (1 − A) e^{−D t}: the
+    sound pair at ±ω_s with attenuation Γ (the Brillouin line's full width), and
+    the heat mode (Rayleigh line) of weight 1 − A, which hydrodynamics puts at
+    (c_p − c_v)/c_p = 1/(N_mod + 3/2). The fit uses lags up to ``periods``
+    sound periods (at most the lags in ``fkt``).
+
+    Parameters
+    ----------
+    fkt : xarray.DataArray
+        :func:`~restitution.gas.intermediate_scattering_function`.
+    speed_guess : float
+        Starting value of ω_s/k (e.g. :func:`adiabatic_sound_speed`).
+    periods : float
+        Length of the fitted lag window in sound periods.
+
+    Returns
+    -------
+    xarray.Dataset
+        Over ``k``: ``sound_frequency`` ω_s, ``attenuation`` Γ,
+        ``rayleigh_fraction`` 1 − A, ``asymmetry`` B, ``heat_rate`` D and ``periods_in_run`` (how
+        many sound periods the run spans); NaN where the fit fails.
     """
-    omega = skw.omega.values
-    positive = omega > 0
-    om = omega[positive]
+    lag = fkt.lag.values
+    run = float(fkt.attrs.get("run_length", lag[-1]))
     rows = []
-    for i in range(skw.sizes["k"]):
-        s = skw.values[i]
-        mirrored = np.interp(-om, omega, s)
-        sym = 0.5 * (s[positive] + mirrored)
-        sigma = np.maximum(sym, 1e-300) / np.sqrt(2 * segments)
-        j = int(np.argmax(sym))
-        guess = (
-            sym[j] * om[j] / 4 if om[j] > 0 else sym[j],
-            max(om[j], om[0]),
-            2 * om[0] + om[j] / 5,
-        )
+    for i, k in enumerate(fkt.k.values):
+        y = fkt.values[i] / fkt.values[i, 0]
+        omega = speed_guess * k
+        keep = lag <= periods * 2 * np.pi / omega
+        guess = (0.95, omega, 0.1 * omega, 0.05, 0.1 * omega)
         try:
-            popt, pcov = optimize.curve_fit(_dho, om, sym, p0=guess, sigma=sigma,
-                                            bounds=([0, 0, 0], [np.inf, np.inf, np.inf]),
-                                            maxfev=20000)  # fmt: skip
-            err = np.sqrt(np.diag(pcov))
-            chi2 = float(np.sum(((sym - _dho(om, *popt)) / sigma) ** 2) / max(1, om.size - 3))
+            p, _ = optimize.curve_fit(_sound_mode, lag[keep], y[keep], p0=guess,
+                                      bounds=([0, 0, 0, -np.inf, 0],
+                                              [np.inf, np.inf, np.inf, np.inf, np.inf]),
+                                      maxfev=20000)  # fmt: skip
         except (RuntimeError, ValueError):
-            popt, err, chi2 = np.full(3, np.nan), np.full(3, np.nan), np.nan
-        rows.append((popt, err, chi2))
-    one = {"units": "1"}
+            p = np.full(5, np.nan)
+        rows.append(p)
+    p = np.array(rows).T
     wunits = {"units": "N/(L sqrt(mu/T0))"}
-
-    def col(a, b):
-        return np.array([r[a][b] for r in rows])
-
     return xr.Dataset(
         {
-            "omega_peak": (("k",), col(0, 1), wunits | {"long_name": "DHO frequency omega_0"}),
-            "omega_peak_err": (("k",), col(1, 1), wunits | {"long_name": "error of omega_0"}),
-            "width": (("k",), col(0, 2), wunits | {"long_name": "DHO width Gamma"}),
-            "width_err": (("k",), col(1, 2), wunits | {"long_name": "error of Gamma"}),
-            "amplitude": (("k",), col(0, 0), one | {"long_name": "DHO amplitude"}),
-            "reduced_chi_square": (("k",), np.array([r[2] for r in rows]), one | {
-                "long_name": "reduced chi^2 of the DHO fit"}),
+            "sound_frequency": ("k", p[1], wunits | {"long_name": "sound frequency omega_s"}),
+            "attenuation": ("k", p[2], wunits | {
+                "long_name": "sound attenuation Gamma (full width of the Brillouin line)"}),
+            "rayleigh_fraction": ("k", 1 - p[0], {"units": "1", "long_name":
+                                                  "weight of the heat (Rayleigh) mode"}),
+            "asymmetry": ("k", p[3], {"units": "1", "long_name":
+                          "amplitude B of the e^(-Gamma t/2) sin(omega_s t) term"}),
+            "heat_rate": ("k", p[4], wunits | {"long_name": "decay rate of the heat mode"}),
+            "periods_in_run": ("k", run * p[1] / (2 * np.pi), {"units": "1", "long_name":
+                               "sound periods spanned by the run"}),
         },
-        coords={"k": skw.k},
+        coords={"k": fkt.k},
     )  # fmt: skip
 
 
-def fit_sound_speed(fits, *, k_max=None, resolved_factor=2.0, omega_step):
-    """c_s from ω₀ = c_s k through the origin over the resolved small-k range.
+def sound_mode_model(lag, fits):
+    """The fitted F(k, t)/S(k) of :func:`fit_sound_modes` at the given lags."""
+    lag = np.asarray(lag, dtype=float)
+    cols = [fits[v].values[:, None] for v in ("rayleigh_fraction", "sound_frequency",
+                                              "attenuation", "asymmetry", "heat_rate")]  # fmt: skip
+    cols[0] = 1 - cols[0]
+    return xr.DataArray(_sound_mode(lag[None, :], *cols), dims=("k", "lag"),
+                        coords={"k": fits.k, "lag": lag})  # fmt: skip
 
-    A k counts as resolved if its line is narrower than its frequency (Γ < ω₀)
-    and ω₀ exceeds ``resolved_factor`` frequency bins. Returns (c_s, error,
-    mask of k used) and the width exponent α of Γ ∝ k^α (with its error)
-    over the same k.
+
+def block_fits(ds, *, blocks, speed_guess, periods=6.0):
+    """:func:`fit_sound_modes` on ``blocks`` consecutive parts of one run.
+
+    Returns the fits stacked over a ``block`` dimension; their standard
+    deviation over blocks divided by √blocks is the batch-means error of the
+    whole run's fit (approximate at the smallest k, whose period is not short
+    compared with a block).
     """
-    k = fits.k.values
-    w0, dw0 = fits.omega_peak.values, fits.omega_peak_err.values
-    gam, dgam = fits.width.values, fits.width_err.values
-    ok = np.isfinite(w0) & np.isfinite(dw0) & (dw0 > 0) & (gam < w0)
-    ok &= w0 > resolved_factor * omega_step
+    from .structure_factor import intermediate_scattering_function
+
+    n = ds.sizes["time_sample"]
+    parts = []
+    for b in range(blocks):
+        part = ds.isel(time_sample=slice(b * n // blocks, (b + 1) * n // blocks))
+        fkt = intermediate_scattering_function(part)
+        parts.append(fit_sound_modes(fkt, speed_guess=speed_guess, periods=periods))
+    return xr.concat(parts, dim="block")
+
+
+def sound_speed(fits, *, k_max=None, min_periods=10.0):
+    """c_s = ⟨ω_s/k⟩ over the resolved small-k modes, and the width's power law.
+
+    A mode counts if its fit succeeded, it is underdamped (Γ < ω_s), the run
+    spans at least ``min_periods`` of its periods, and k ≤ ``k_max``. Distinct
+    Fourier modes of a homogeneous gas are statistically independent, so the
+    error of c_s is the scatter of ω_s/k over the modes used, divided by √n;
+    ``fits`` may carry further dimensions (e.g. seeds), pooled the same way.
+    The exponent α of Γ ∝ k^α is a least-squares line in log-log over the same
+    modes, its error scaled by the residuals.
+
+    Returns
+    -------
+    dict
+        ``speed``, ``speed_err``, ``n_modes_used``, ``used`` (boolean DataArray
+        shaped like ``fits``), ``width_exponent``, ``width_exponent_err``.
+    """
+    k = fits.k.broadcast_like(fits.sound_frequency)
+    w, g = fits.sound_frequency, fits.attenuation
+    used = np.isfinite(w) & np.isfinite(g) & (g < w) & (fits.periods_in_run >= min_periods)
     if k_max is not None:
-        ok &= k <= k_max
-    if ok.sum() < 2:
-        return np.nan, np.nan, ok, np.nan, np.nan
-    wts = 1 / dw0[ok] ** 2
-    c = np.sum(wts * k[ok] * w0[ok]) / np.sum(wts * k[ok] ** 2)
-    c_err = 1 / np.sqrt(np.sum(wts * k[ok] ** 2))
-    good = ok & np.isfinite(dgam) & (dgam > 0) & (gam > 0)
-    if good.sum() >= 2:
-        x, y = np.log(k[good]), np.log(gam[good])
-        sy = dgam[good] / gam[good]
-        coef, cov = np.polyfit(x, y, 1, w=1 / sy, cov="unscaled")
-        alpha, alpha_err = coef[0], float(np.sqrt(cov[0, 0]))
-    else:
-        alpha, alpha_err = np.nan, np.nan
-    return float(c), float(c_err), ok, float(alpha), alpha_err
+        used &= k <= k_max
+    m = used.values
+    n = int(m.sum())
+    out = {"used": used, "n_modes_used": n, "speed": np.nan, "speed_err": np.nan,
+           "width_exponent": np.nan, "width_exponent_err": np.nan}  # fmt: skip
+    if n < 3:
+        return out
+    c = (w / k).values[m]
+    out["speed"] = float(c.mean())
+    out["speed_err"] = float(c.std(ddof=1) / np.sqrt(n))
+    gm, km = g.values[m], k.values[m]
+    pos = gm > 0
+    if pos.sum() >= 3 and np.unique(km[pos]).size >= 3:
+        coef, cov = np.polyfit(np.log(km[pos]), np.log(gm[pos]), 1, cov=True)
+        out["width_exponent"] = float(coef[0])
+        out["width_exponent_err"] = float(np.sqrt(cov[0, 0]))
+    return out

@@ -5,6 +5,11 @@ segment of length T, the window's power divided out (w ← w/√⟨w²⟩) and t
 periodogram averaged over segments (Welch). With this normalisation
 ∫ S(k, ω) dω/2π = ⟨|ρ_k|²⟩/N = S(k) by Parseval, which is 1 for an ideal gas.
 The sign convention e^{+iωt} puts a density wave travelling to +x at ω > 0.
+
+The intermediate scattering function F(k, t) = ⟨ρ_k(t + s) ρ_k*(s)⟩_s / N is the
+same information in the time domain, without a window or a frequency grid: its
+hydrodynamic fit (:mod:`.brillouin`) measures the sound speed from modes whose
+Brillouin line is only a few frequency bins wide in a Welch spectrum.
 """
 
 from __future__ import annotations
@@ -13,7 +18,8 @@ import numpy as np
 import xarray as xr
 from scipy import signal
 
-__all__ = ["dynamic_structure_factor", "static_structure_factor"]
+__all__ = ["dynamic_structure_factor", "intermediate_scattering_function",
+           "static_structure_factor"]  # fmt: skip
 
 
 def static_structure_factor(ds):
@@ -21,6 +27,49 @@ def static_structure_factor(ds):
     rho = ds["density_modes"]
     s = (np.abs(rho) ** 2).mean("time_sample") / ds.attrs["n_particles"]
     return s.assign_attrs(units="1", long_name="static structure factor S(k)")
+
+
+def intermediate_scattering_function(ds, *, max_lag=None):
+    """F(k, t) = ⟨ρ_k(t + s) ρ_k*(s)⟩_s / N, with F(k, 0) = S(k).
+
+    The average runs over every pair of samples a lag t apart (the unbiased
+    estimator: the sum of n − m products divided by n − m), computed by FFT with
+    zero padding, so it is exact, not circular. The imaginary part, zero for a
+    parity-symmetric gas, is dropped.
+
+    Parameters
+    ----------
+    ds : xarray.Dataset
+        Output of :func:`restitution.gas.simulate` with ``density_modes``.
+    max_lag : float, optional
+        Longest lag kept (time units); default: a third of the run, beyond which
+        fewer than two thirds of the samples contribute.
+
+    Returns
+    -------
+    xarray.DataArray
+        F(k, lag) with coordinates ``k`` and ``lag``.
+    """
+    rho = ds["density_modes"].values
+    t = ds["time_sample"].values
+    dt = float(t[1] - t[0])
+    n = rho.shape[0]
+    m = n // 3 if max_lag is None else min(n, int(round(max_lag / dt)) + 1)
+    size = 1 << int(np.ceil(np.log2(2 * n)))
+    spectrum = np.fft.fft(rho, n=size, axis=0)
+    products = np.fft.ifft(np.abs(spectrum) ** 2, axis=0)[:m].real
+    f = products / (n - np.arange(m))[:, None] / ds.attrs["n_particles"]
+    return xr.DataArray(
+        f.T,
+        dims=("k", "lag"),
+        coords={
+            "k": ("k", ds["k"].values, {"units": "N/L", "long_name": "wave number"}),
+            "lag": ("lag", dt * np.arange(m), {"units": "L sqrt(mu/T0)/N",
+                                               "long_name": "time lag"}),
+        },
+        attrs={"units": "1", "long_name": "intermediate scattering function F(k, t)",
+               "run_length": float(t[-1] - t[0])},
+    )  # fmt: skip
 
 
 def dynamic_structure_factor(ds, *, segments=8, window="hann", detrend=False):
