@@ -23,8 +23,17 @@ for path in snakemake.input:  # noqa: F821
     f_ratio = (f_sum / (skw.k**2 * temperature * inverse_mass)).values
     # Distinct k are independent: the pooled ratio's error is the scatter over k / sqrt(n).
     pooled, pooled_err = f_ratio.mean(), f_ratio.std(ddof=1) / np.sqrt(f_ratio.size)
-    log.info("%s: T = %.4f, f-sum ratio %.4f +- %.4f over %d k", name, temperature, pooled,
-             pooled_err, f_ratio.size)  # fmt: skip
+    # Sampling-rate convergence: every second sample gives the same omega bins up to half
+    # the Nyquist frequency; compare where S is within 1e-3 of each k's peak.
+    coarse = dynamic_structure_factor(run.isel(time_sample=slice(None, None, 2)),
+                                      segments=segments)  # fmt: skip
+    fine = skw.sel(omega=coarse.omega, method="nearest")
+    inner = np.abs(coarse.omega) < 0.5 * float(coarse.omega.max())
+    strong = (fine > 1e-3 * fine.max("omega")) & inner
+    change = float(np.abs(coarse / fine - 1).where(strong).max())
+    log.info("%s: T = %.4f, f-sum ratio %.4f +- %.4f over %d k; halving the sampling rate "
+             "changes S(k, omega) by at most %.2g", name, temperature, pooled, pooled_err,
+             f_ratio.size, change)  # fmt: skip
     one = {"units": "1"}
     parts[name] = xr.Dataset(
         {
@@ -34,7 +43,8 @@ for path in snakemake.input:  # noqa: F821
                 "int omega^2 S domega/2pi over k^2 T <1/m> (f-sum rule, 1 exact)"}),
         },
         attrs={f"{name}_temperature": temperature, f"{name}_f_sum_ratio": pooled,
-               f"{name}_f_sum_ratio_err": pooled_err},
+               f"{name}_f_sum_ratio_err": pooled_err,
+               f"{name}_sampling_change": change},
     )  # fmt: skip
 merged = xr.concat([parts[n] for n in ("vibrating", "elastic")], dim="system",
                    combine_attrs="drop_conflicts")  # fmt: skip

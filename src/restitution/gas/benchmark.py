@@ -13,7 +13,7 @@ from .queue import tree_arrays
 from .ring import init_queue, run_events, run_events_scan
 from .rules import RULES
 
-__all__ = ["benchmark_event_loop"]
+__all__ = ["benchmark_density_modes", "benchmark_event_loop"]
 
 
 def _state(n, seed, gamma):
@@ -119,4 +119,54 @@ def benchmark_event_loop(sizes, *, pbeta, gamma="4/5", seed=0, min_seconds=0.5, 
             "n_particles": ("n_particles", sizes, {"units": "1", "long_name": "N"}),
         },
         attrs={"rule": "approximate", "gamma": str(gamma)},
+    )  # fmt: skip
+
+
+def benchmark_density_modes(mode_counts, *, pbeta, n_particles=10_000, t_max=2000.0,
+                            sample_interval=1.0, gamma="4/5", seed=0, log=None):  # fmt: skip
+    """Cost of recording ρ_k(t) in-run (ch. 3.5.1): per sample and as a share of the run.
+
+    Runs the equilibrium gas (approximate rule) once per entry of ``mode_counts``
+    (0 = no density modes) and times the accumulation kernel alone, N particles
+    × n_k modes per sample.
+    """
+    common = dict(rule="approximate", pbeta=pbeta, gamma=gamma, t_max=t_max, seed=seed,
+                  initial="equilibrium", n_log_times=2, n_linear_times=2)  # fmt: skip
+    simulation.simulate(100, **common, density_modes=2, sample_interval=sample_interval)  # compile
+    walls, kernel = [], []
+    state = np.ascontiguousarray(np.stack([np.sort(np.random.default_rng(seed).uniform(
+        0, n_particles, n_particles)), np.zeros(n_particles), np.ones(n_particles),
+        np.ones(n_particles)], axis=1))  # fmt: skip
+    for n_k in mode_counts:
+        extra = {"density_modes": int(n_k), "sample_interval": sample_interval} if n_k else {}
+        ds = simulation.simulate(n_particles, **common, **extra)
+        walls.append(float(ds.attrs["wall_time_s"]))
+        if n_k:
+            out = np.zeros(int(n_k), dtype=np.complex128)
+            simulation._density_modes(state, 0.0, float(n_particles), out)
+            t0 = time.perf_counter()
+            for _ in range(50):
+                simulation._density_modes(state, 0.0, float(n_particles), out)
+            kernel.append((time.perf_counter() - t0) / 50)
+        else:
+            kernel.append(0.0)
+        if log is not None:
+            log(f"n_k = {n_k}: run {walls[-1]:.3g} s, kernel {kernel[-1] * 1e3:.3g} ms/sample")
+    walls, kernel = np.array(walls), np.array(kernel)
+    samples = int(t_max / sample_interval) + 1
+    return xr.Dataset(
+        {
+            "wall_time": ("density_modes", walls, {"units": "s",
+                          "long_name": "wall time of the run, one thread"}),
+            "kernel_time_per_sample": ("density_modes", kernel, {"units": "s",
+                                       "long_name": "accumulation of rho_k, one sample"}),
+            "kernel_time_per_particle_mode": ("density_modes", kernel / (n_particles *
+                np.maximum(np.asarray(mode_counts), 1)), {"units": "s",
+                "long_name": "accumulation cost per particle and mode"}),
+            "share_of_run": ("density_modes", kernel * samples / walls, {"units": "1",
+                             "long_name": "share of the run spent accumulating rho_k"}),
+        },
+        coords={"density_modes": ("density_modes", np.asarray(mode_counts), {"units": "1",
+                "long_name": "number of modes k recorded"})},
+        attrs={"n_particles": n_particles, "t_max": t_max, "sample_interval": sample_interval},
     )  # fmt: skip

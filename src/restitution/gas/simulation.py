@@ -41,19 +41,36 @@ def _seed_numba(seed):
     np.random.seed(seed)
 
 
-@numba.njit(cache=True, nogil=True)
+@numba.njit(cache=True, nogil=True, fastmath={"reassoc", "nsz", "contract"})
 def _density_modes(state, t, length, out):
     """ρ_k(t) = Σ_j e^{i k_n x_j(t)}, k_n = 2πn/L, n = 1 … len(out), by the recurrence
-    e^{i k_{n+1} x} = e^{i k_n x} e^{i k_1 x}: one sine and cosine per particle."""
-    out[:] = 0.0
-    for j in range(state.shape[0]):
-        x = state[j, 0] + state[j, 2] * (t - state[j, 1])
-        phase = 2.0 * np.pi * x / length
-        c, s = math.cos(phase), math.sin(phase)
-        zr, zi = c, s
-        for m in range(out.shape[0]):
-            out[m] += complex(zr, zi)
-            zr, zi = zr * c - zi * s, zr * s + zi * c
+    e^{i k_{n+1} x} = e^{i k_n x} e^{i k_1 x}: one sine and cosine per particle.
+
+    Modes outer, particles inner: each mode is a SIMD reduction over particles
+    (reassociated sums, hence ``fastmath``), 4-5× faster than accumulating all
+    modes particle by particle.
+    """
+    n = state.shape[0]
+    c = np.empty(n)
+    s = np.empty(n)
+    zr = np.empty(n)
+    zi = np.empty(n)
+    for j in range(n):
+        phase = 2.0 * np.pi * (state[j, 0] + state[j, 2] * (t - state[j, 1])) / length
+        c[j] = math.cos(phase)
+        s[j] = math.sin(phase)
+        zr[j] = c[j]
+        zi[j] = s[j]
+    for m in range(out.shape[0]):
+        sr = 0.0
+        si = 0.0
+        for j in range(n):
+            sr += zr[j]
+            si += zi[j]
+            r = zr[j] * c[j] - zi[j] * s[j]
+            zi[j] = zr[j] * s[j] + zi[j] * c[j]
+            zr[j] = r
+        out[m] = complex(sr, si)
 
 
 @functools.lru_cache(maxsize=8)
