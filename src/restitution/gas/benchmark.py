@@ -28,13 +28,13 @@ def _warm_up(approx, exact, rule, gamma, seed):
     x, v, bath, mass, _ = _state(8, seed, gamma)
     state = np.ascontiguousarray(np.stack([x, np.zeros(8), v, bath], axis=1))
     masses = np.array([mass[0], mass[1]])
-    size, tree, key = tree_arrays(8)
-    init_queue(state, 8.0, 0.0, key, tree, size)
+    size, tree, times = tree_arrays(8)
+    init_queue(state, 8.0, 0.0, times, tree, size)
     counters = np.zeros(3, dtype=np.int64)
     run_events(
         state.copy(),
         masses,
-        key,
+        times,
         tree,
         size,
         8.0,
@@ -57,12 +57,44 @@ def _warm_up(approx, exact, rule, gamma, seed):
                     exact, np.zeros(3, dtype=np.int64))  # fmt: skip
 
 
-def benchmark_event_loop(sizes, *, pbeta, gamma="4/5", seed=0, min_seconds=0.5, log=None):
+def _rate(n, algorithm, seed, gamma, rule, approx, exact, min_seconds):
+    """Collisions per second of one timing from the equilibrium state of N = n."""
+    x, v, bath, mass, _ = _state(n, seed, gamma)
+    state = np.ascontiguousarray(np.stack([x, np.zeros(n), v, bath], axis=1))
+    masses = np.array([mass[0], mass[1]])
+    clock = np.zeros(2)
+    counters = np.zeros(3, dtype=np.int64)
+    budget = 1000 if algorithm == "tree" else 20
+    done, elapsed = 0, 0.0
+    if algorithm == "tree":
+        size, tree, times = tree_arrays(n)
+        init_queue(state, float(n), 0.0, times, tree, size)
+    simulation._seed_numba(seed)
+    while elapsed < min_seconds or (algorithm == "scan" and done < 200):
+        budget *= 2
+        t0 = time.perf_counter()
+        if algorithm == "tree":
+            run_events(state, masses, times, tree, size, float(n), clock, np.inf, done + budget,
+                       10, 0.0, rule, 0.8, approx, exact, counters, np.zeros(0, dtype=np.int64),
+                       0.0, 0.0, 10**15)  # fmt: skip
+        else:
+            run_events_scan(state, masses, float(n), clock, np.inf, done + budget, 10, rule, 0.8,
+                            approx, exact, counters)  # fmt: skip
+        elapsed += time.perf_counter() - t0
+        done = int(counters[0])
+        if elapsed > 5 * min_seconds:
+            break
+    return done / elapsed
+
+
+def benchmark_event_loop(sizes, *, pbeta, gamma="4/5", seed=0, min_seconds=0.5, repeats=3,
+                         log=None):  # fmt: skip
     """Collisions per second of both algorithms with the approximate rule, per N.
 
     Both start from the same equilibrium state; the tree runs for at least
-    ``min_seconds``, the scan for at least ``min_seconds`` or 200 collisions.
-    The approximate rule's table draw (sampling) is included in the cost.
+    ``min_seconds``, the scan for at least ``min_seconds`` or 200 collisions;
+    the median of ``repeats`` timings is kept. The approximate rule's table
+    draw (sampling) is included in the cost.
     """
     table = simulation._table(str(parse_gamma(gamma)), float(pbeta["a"]), float(pbeta["b"]),
                               pbeta.get("form", "thesis"))  # fmt: skip
@@ -73,32 +105,10 @@ def benchmark_event_loop(sizes, *, pbeta, gamma="4/5", seed=0, min_seconds=0.5, 
     _warm_up(approx, exact, rule, gamma, seed)
     for n in sizes:
         for algorithm in ("tree", "scan"):
-            x, v, bath, mass, _ = _state(n, seed, gamma)
-            state = np.ascontiguousarray(np.stack([x, np.zeros(n), v, bath], axis=1))
-            masses = np.array([mass[0], mass[1]])
-            clock = np.zeros(2)
-            counters = np.zeros(3, dtype=np.int64)
-            budget = 1000 if algorithm == "tree" else 20
-            done, elapsed = 0, 0.0
-            if algorithm == "tree":
-                size, tree, key = tree_arrays(n)
-                init_queue(state, float(n), 0.0, key, tree, size)
-            simulation._seed_numba(seed)
-            while elapsed < min_seconds or (algorithm == "scan" and done < 200):
-                budget *= 2
-                t0 = time.perf_counter()
-                if algorithm == "tree":
-                    run_events(state, masses, key, tree, size, float(n), clock, np.inf,
-                               done + budget, 10, 0.0, rule, 0.8, approx, exact, counters,
-                               np.zeros(0, dtype=np.int64), 0.0, 0.0, 10**15)  # fmt: skip
-                else:
-                    run_events_scan(state, masses, float(n), clock, np.inf, done + budget, 10,
-                                    rule, 0.8, approx, exact, counters)  # fmt: skip
-                elapsed += time.perf_counter() - t0
-                done = int(counters[0])
-                if elapsed > 5 * min_seconds:
-                    break
-            rates[algorithm].append(done / elapsed)
+            # The median of `repeats` timings: single ones scatter by ~10 % on a shared VM.
+            rates[algorithm].append(float(np.median([
+                _rate(n, algorithm, seed, gamma, rule, approx, exact, min_seconds)
+                for _ in range(repeats)])))  # fmt: skip
         if log is not None:
             log(f"N = {n}: tree {rates['tree'][-1]:.3g}/s, scan {rates['scan'][-1]:.3g}/s, "
                 f"ratio {rates['tree'][-1] / rates['scan'][-1]:.3g}")  # fmt: skip

@@ -59,12 +59,11 @@ def _pair_time(i, n, length, state, now):
 
 
 @numba.njit(cache=True, nogil=True)
-def init_queue(state, length, now, key, tree, size):
+def init_queue(state, length, now, times, tree, size):
     n = state.shape[0]
     for i in range(n):
-        key[i] = _pair_time(i, n, length, state, now)
-    key[n] = np.inf
-    tree_build(key, tree, size, n)
+        times[size + i] = _pair_time(i, n, length, state, now)
+    tree_build(times, tree, size, n)
 
 
 @numba.njit(cache=True, nogil=True, inline="always")
@@ -114,7 +113,7 @@ def _collide(i, n, tc, state, masses, n_modes, damping_rate, rule, epsilon, appr
 
 
 @numba.njit(cache=True, nogil=True, inline="always")
-def _event_loop(state, masses, key, tree, size, length, clock, t_stop, max_collisions, n_modes,
+def _event_loop(state, masses, times, tree, size, length, clock, t_stop, max_collisions, n_modes,
                 damping_rate, rule, epsilon, approx, exact, counters, beta_hist, hist_lo,
                 hist_inv_width, collapse_window):  # fmt: skip
     """Process collisions up to time ``t_stop`` (tournament-tree algorithm).
@@ -128,8 +127,8 @@ def _event_loop(state, masses, key, tree, size, length, clock, t_stop, max_colli
     n = state.shape[0]
     while True:
         pair = tree_top(tree)
-        tc = key[pair]
-        if tc > t_stop:
+        tc = times[1]
+        if tc > t_stop or tc == np.inf:  # every pair separating: nothing left to happen
             return RUNNING
         if counters[0] >= max_collisions:
             return COLLISION_LIMIT
@@ -140,14 +139,14 @@ def _event_loop(state, masses, key, tree, size, length, clock, t_stop, max_colli
         clock[0] = tc
         left = pair - 1 if pair > 0 else n - 1
         right = pair + 1 if pair + 1 < n else 0
-        key[pair] = _pair_time(pair, n, length, state, tc)
-        key[left] = _pair_time(left, n, length, state, tc)
-        key[right] = _pair_time(right, n, length, state, tc)
+        times[size + pair] = _pair_time(pair, n, length, state, tc)
+        times[size + left] = _pair_time(left, n, length, state, tc)
+        times[size + right] = _pair_time(right, n, length, state, tc)
         if 0 < pair < n - 1:
-            tree_update_range(key, tree, size, left, right)
+            tree_update_range(times, tree, size, left, right)
         else:  # the three leaves wrap around the ring: two runs
-            tree_update_range(key, tree, size, 0, 1 if pair == 0 else 0)
-            tree_update_range(key, tree, size, n - 2 if pair == n - 1 else n - 1, n - 1)
+            tree_update_range(times, tree, size, 0, 1 if pair == 0 else 0)
+            tree_update_range(times, tree, size, n - 2 if pair == n - 1 else n - 1, n - 1)
         counters[0] += 1
         if counters[0] - counters[2] >= collapse_window:
             if tc - clock[1] <= 1e-12 * max(1.0, tc):
@@ -159,28 +158,28 @@ def _event_loop(state, masses, key, tree, size, length, clock, t_stop, max_colli
 # One compiled loop per rule: the rule is a constant inside each, so the compiler drops
 # the other rules' code, which otherwise costs two thirds of the time of a collision.
 @numba.njit(cache=True, nogil=True)
-def _run_constant(state, masses, key, tree, size, length, clock, t_stop, max_collisions, n_modes,
+def _run_constant(state, masses, times, tree, size, length, clock, t_stop, max_collisions, n_modes,
                   damping_rate, epsilon, approx, exact, counters, beta_hist, hist_lo,
                   hist_inv_width, collapse_window):  # fmt: skip
-    return _event_loop(state, masses, key, tree, size, length, clock, t_stop, max_collisions,
+    return _event_loop(state, masses, times, tree, size, length, clock, t_stop, max_collisions,
                        n_modes, damping_rate, 0, epsilon, approx, exact, counters, beta_hist,
                        hist_lo, hist_inv_width, collapse_window)  # fmt: skip
 
 
 @numba.njit(cache=True, nogil=True)
-def _run_approximate(state, masses, key, tree, size, length, clock, t_stop, max_collisions,
+def _run_approximate(state, masses, times, tree, size, length, clock, t_stop, max_collisions,
                      n_modes, damping_rate, epsilon, approx, exact, counters, beta_hist, hist_lo,
                      hist_inv_width, collapse_window):  # fmt: skip
-    return _event_loop(state, masses, key, tree, size, length, clock, t_stop, max_collisions,
+    return _event_loop(state, masses, times, tree, size, length, clock, t_stop, max_collisions,
                        n_modes, damping_rate, 1, epsilon, approx, exact, counters, beta_hist,
                        hist_lo, hist_inv_width, collapse_window)  # fmt: skip
 
 
 @numba.njit(cache=True, nogil=True)
-def _run_exact(state, masses, key, tree, size, length, clock, t_stop, max_collisions, n_modes,
+def _run_exact(state, masses, times, tree, size, length, clock, t_stop, max_collisions, n_modes,
                damping_rate, epsilon, approx, exact, counters, beta_hist, hist_lo, hist_inv_width,
                collapse_window):  # fmt: skip
-    return _event_loop(state, masses, key, tree, size, length, clock, t_stop, max_collisions,
+    return _event_loop(state, masses, times, tree, size, length, clock, t_stop, max_collisions,
                        n_modes, damping_rate, 2, epsilon, approx, exact, counters, beta_hist,
                        hist_lo, hist_inv_width, collapse_window)  # fmt: skip
 
@@ -188,11 +187,13 @@ def _run_exact(state, masses, key, tree, size, length, clock, t_stop, max_collis
 _LOOPS = (_run_constant, _run_approximate, _run_exact)  # indexed by rules.RULES
 
 
-def run_events(state, masses, key, tree, size, length, clock, t_stop, max_collisions, n_modes,
+def run_events(state, masses, times, tree, size, length, clock, t_stop, max_collisions, n_modes,
                damping_rate, rule, epsilon, approx, exact, counters, beta_hist, hist_lo,
                hist_inv_width, collapse_window):  # fmt: skip
     """Process collisions up to ``t_stop`` with rule ``rule`` (see :func:`_event_loop`)."""
-    return _LOOPS[rule](state, masses, key, tree, size, length, clock, t_stop, max_collisions,
+    if times.shape != (2 * size,) or tree.shape != (2 * size,) or size < state.shape[0]:
+        raise ValueError("times and tree must come from queue.tree_arrays(n_particles)")
+    return _LOOPS[rule](state, masses, times, tree, size, length, clock, t_stop, max_collisions,
                         n_modes, damping_rate, epsilon, approx, exact, counters, beta_hist,
                         hist_lo, hist_inv_width, collapse_window)  # fmt: skip
 

@@ -34,7 +34,7 @@ RULES = {"constant": 0, "approximate": 1, "exact": 2}
 CONSTANT, APPROXIMATE, EXACT = 0, 1, 2
 
 
-@numba.njit(cache=True, nogil=True)
+@numba.njit(cache=True, nogil=True, inline="always")
 def approximate_rule(e_tr, t_short, t_long, approx):
     """ε from the tabulated analytic p_β(ε), β = E_tr / T̄_B; returns (ε, β, used_table)."""
     mean_t = 0.5 * (t_short + t_long)

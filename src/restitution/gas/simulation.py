@@ -221,8 +221,8 @@ def simulate(n_particles, *, rule, t_max, seed, gamma="4/5", n_modes=DEFAULT_N_M
     # collision, velocity, bath temperature (ring.X, LAST, V, BATH).
     state = np.ascontiguousarray(np.stack([x, np.zeros(n), v, bath], axis=1))
     masses = np.array([ratio.period_short, ratio.period_long])
-    size, tree, key = tree_arrays(n)
-    init_queue(state, length, 0.0, key, tree, size)
+    size, tree, pair_times = tree_arrays(n)
+    init_queue(state, length, 0.0, pair_times, tree, size)
     clock = np.zeros(2)
     counters = np.zeros(3, dtype=np.int64)
     lo, hi, nb = _BETA_HIST
@@ -259,7 +259,7 @@ def simulate(n_particles, *, rule, t_max, seed, gamma="4/5", n_modes=DEFAULT_N_M
     recorded = []
     reached = -1.0  # the last time the run got to
     for t_out in all_times:
-        code = run_events(state, masses, key, tree, size, length, clock, float(t_out),
+        code = run_events(state, masses, pair_times, tree, size, length, clock, float(t_out),
                           int(max_collisions), int(n_modes), damping_rate, RULES[rule],
                           float(epsilon), approx, exact, counters, beta_hist, lo, nb / (hi - lo),
                           collapse_window)  # fmt: skip
