@@ -34,7 +34,7 @@ gas:
     approximate_10k: {rule: approximate, n_particles: 10000, t_max: 1.0e+6, initial: cold,
                       snapshot_times: [14000, 20000]}
     # Damping time: ~40 mean free times at unit temperature (not stated in the thesis).
-    damped_1k:       {rule: approximate, n_particles: 1000, t_max: 1.0e+5, initial: cold,
+    damped_1k:       {rule: approximate, n_particles: 1000, t_max: 1.0e+6, initial: cold,
                       damping_time: 100.0}
   n_modes_sweep: {values: [1, 10, 100], rule: approximate, n_particles: 1000, t_max: 1.0e+4}
   ensemble: {rules: [exact, approximate], seeds: 10, n_particles: 1000, t_max: 2000.0}

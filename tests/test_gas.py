@@ -112,3 +112,13 @@ def test_bad_arguments(kwargs, match):
     args = {"n_particles": 100, "rule": "constant", "t_max": 1.0, "seed": 0} | kwargs
     with pytest.raises(ValueError, match=match):
         simulate(args.pop("n_particles"), **args)
+
+
+def test_cluster_count_on_the_ring():
+    from restitution.gas.observables import cluster_count
+
+    rho = np.ones(10)
+    assert cluster_count(rho) == 0
+    rho[[0, 1, 5, 9]] = 3.0  # bins 9, 0, 1 form one cluster across the seam; bin 5 another
+    assert cluster_count(rho) == 2
+    assert cluster_count(np.full(10, 3.0)) == 1

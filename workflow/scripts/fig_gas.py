@@ -189,6 +189,13 @@ def fig_3_14(fig):
     ax.loglog(t, e)
     ax.set_xlabel("t")
     ax.set_ylabel(r"$E_{kin}/N$")
+    if "clusters" in ds:
+        twin = ax.twinx()
+        twin.step(ds.time[1:], ds.clusters[1:], where="post", color="C1", lw=0.8)
+        twin.set_ylabel("clusters (density > 2)", color="C1")
+        one = ds.time.values[(ds.clusters.values == 1) & (ds.time.values > 0)]
+        if one.size and (ds.clusters.values[ds.time.values >= one[0]] == 1).all():
+            ax.axvline(one[0], color="C1", lw=0.6, ls=":")
     ax.set_title(f"Fig. 3.14: damped, tau = {ds.attrs['damping_time']:g}, {label(ds)}",
                  fontsize=10)  # fmt: skip
 

@@ -6,6 +6,7 @@ import numba
 import numpy as np
 
 __all__ = [
+    "cluster_count",
     "cluster_members",
     "coarse_density",
     "local_kinetic_energy",
@@ -58,6 +59,16 @@ def pair_correlation(positions, length, r_max=20.0, bins=200):
     g = hist / (n * width) / (2 * density) * n / (n - 1)
     centres = (np.arange(bins) + 0.5) * width
     return centres, g
+
+
+def cluster_count(density, threshold=2.0):
+    """Number of clusters: maximal runs of bins round the ring with coarse density
+    (:func:`coarse_density`) above ``threshold``."""
+    dense = np.asarray(density) > threshold
+    if dense.all():
+        return 1
+    # A cluster starts wherever a dense bin follows a dilute one (the ring wraps).
+    return int(np.sum(dense & ~np.roll(dense, 1)))
 
 
 def cluster_members(positions, length, bins=100, threshold=2.0):

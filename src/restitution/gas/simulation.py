@@ -181,7 +181,7 @@ def simulate(n_particles, *, rule, t_max, seed, gamma="4/5", n_modes=DEFAULT_N_M
     -------
     xarray.Dataset
         Time series ``kinetic_energy``, ``bath_temperature_mean``,
-        ``total_energy``, ``momentum``, ``collisions``, ``density(time, x)``;
+        ``total_energy``, ``momentum``, ``collisions``, ``density(time, x)``, ``clusters``;
         snapshots ``position``, ``velocity``, ``bath_temperature`` and their
         observables; attributes ``status`` ("completed", "inelastic_collapse"
         or "collision_limit"), ``n_collisions``, ``energy_drift``,
@@ -251,7 +251,8 @@ def simulate(n_particles, *, rule, t_max, seed, gamma="4/5", n_modes=DEFAULT_N_M
     energy0 = 0.5 * np.sum(mass * v**2) + n_modes * np.sum(bath)
     del short  # the kernels take the rod type from the particle's parity
 
-    series = {k: [] for k in ("kinetic_energy", "bath", "collisions", "momentum", "density")}
+    series = {k: [] for k in ("kinetic_energy", "bath", "collisions", "momentum", "density",
+                              "clusters")}  # fmt: skip
     snapshot_state = []
     status = "completed"
     collapse_time = np.nan
@@ -286,6 +287,7 @@ def simulate(n_particles, *, rule, t_max, seed, gamma="4/5", n_modes=DEFAULT_N_M
         series["collisions"].append(int(counters[0]))
         series["momentum"].append(np.sum(mass * v))
         series["density"].append(observables.coarse_density(pos, length, BINS))
+        series["clusters"].append(observables.cluster_count(series["density"][-1]))
         if t_out in snaps:
             snapshot_state.append((t_out, np.mod(pos, length), v.copy(), baths.copy()))
         now = _time.perf_counter()
@@ -313,6 +315,8 @@ def simulate(n_particles, *, rule, t_max, seed, gamma="4/5", n_modes=DEFAULT_N_M
             "long_name": "cumulative number of collisions"}),
         "density": (("time", "x"), np.array(series["density"]).reshape(-1, BINS), one | {
             "long_name": "coarse-grained density, particles per bin / mean (100 bins)"}),
+        "clusters": (("time",), np.array(series["clusters"], dtype=np.int64), one | {
+            "long_name": "number of clusters (runs of bins with coarse density > 2)"}),
         "beta_histogram": (("log10_beta",), beta_hist, one | {"long_name":
             "collisions per bin of log10 beta = E_tr / T_B (finite beta only)"}),
     }  # fmt: skip
