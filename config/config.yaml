@@ -33,6 +33,11 @@ gas:
     constant_10k:    {rule: constant, n_particles: 10000, t_max: 1.0e+5, initial: cold}
     approximate_10k: {rule: approximate, n_particles: 10000, t_max: 1.0e+6, initial: cold,
                       snapshot_times: [14000, 20000]}
+    # The thesis' clustered cooling (Figs. 3.3-3.7) looks like N_mod >~ 100 (README): the
+    # same scenes at N_mod = 100, with the approximate rule (the ensemble shows it agrees
+    # with the exact one at 1/50 of the cost).
+    clusters_10k:    {rule: approximate, n_particles: 10000, t_max: 1.0e+5, initial: cold,
+                      n_modes: 100, snapshot_times: [14000, 20000, 100000]}
     # Damping time: ~40 mean free times at unit temperature (not stated in the thesis).
     damped_1k:       {rule: approximate, n_particles: 1000, t_max: 1.0e+6, initial: cold,
                       damping_time: 100.0}

@@ -1,4 +1,5 @@
-# Tiny sizes that walk every rule of the workflow in CI (seconds, not minutes).
+# Tiny sizes that walk every rule of the workflow in CI (seconds, not minutes). A whole
+# configuration, not an overlay: run it with --replace-workflow-config (README).
 run_name: smoke
 base_seed: 7
 
@@ -31,6 +32,8 @@ gas:
                         snapshot_times: [100.0]}
     damped_small:      {rule: approximate, n_particles: 100, t_max: 100.0, initial: cold,
                         damping_time: 20.0}
+    clusters_small:    {rule: approximate, n_particles: 200, t_max: 100.0, initial: cold,
+                        n_modes: 100, snapshot_times: [50.0, 100.0]}
   n_modes_sweep: {values: [1, 10], rule: approximate, n_particles: 50, t_max: 50.0}
   ensemble: {rules: [exact, approximate], seeds: 2, n_particles: 40, t_max: 20.0}
 

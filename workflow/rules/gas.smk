@@ -15,7 +15,7 @@ GAS_ENSEMBLE = [
 def gas_run_spec(name):
     """The settings of a named run or of a point of the N_mod sweep ("nmod_<N_mod>")."""
     if name in GAS["runs"]:
-        return dict(GAS["runs"][name], n_modes=GAS["n_modes"], seed_key=name)
+        return {"n_modes": GAS["n_modes"], **GAS["runs"][name], "seed_key": name}
     sweep = GAS["n_modes_sweep"]
     return {"rule": sweep["rule"], "n_particles": sweep["n_particles"], "t_max": sweep["t_max"],
             "initial": "cold", "n_modes": int(name[len("nmod_"):]),
@@ -90,6 +90,8 @@ rule gas_ensemble_summary:
 
 GAS_FIGURES = ["fig_3_1", "fig_3_2", "fig_3_3", "fig_3_4", "fig_3_5", "fig_3_6", "fig_3_7",
                "fig_3_8", "fig_3_9", "fig_3_13", "fig_3_14", "gas_n_modes", "gas_ensemble"]  # fmt: skip
+if any(run.get("n_modes", GAS["n_modes"]) != GAS["n_modes"] for run in GAS["runs"].values()):
+    GAS_FIGURES.append("gas_clusters")
 
 
 rule gas_figure:

@@ -210,6 +210,7 @@ $defs:
       n_particles: {type: integer, minimum: 2, description: Number of rods (even).}
       t_max: {type: number, exclusiveMinimum: 0, description: End time (thesis units).}
       initial: {type: string, enum: [cold, equilibrium], description: Initial state.}
+      n_modes: {type: integer, minimum: 1, description: "N_mod of this run (default gas.n_modes)."}
       damping_time: {type: [number, "null"], exclusiveMinimum: 0,
                      description: Bath relaxation time (ch. 3.5.2); null for undamped.}
       epsilon: {type: [number, "null"], exclusiveMinimum: 0,

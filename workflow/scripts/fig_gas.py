@@ -14,9 +14,14 @@ ENSEMBLE = read_dataset(snakemake.input.ensemble)  # noqa: F821
 FIGURE = snakemake.wildcards.figure  # noqa: F821
 
 
-def pick(rule, *, damped=False, largest=True):
-    """The configured run with this rule (damped or not), of the largest (or smallest) N."""
-    mine = [r for r in RUNS if r.attrs["rule"] == rule
+N_MODES = snakemake.config["gas"]["n_modes"]  # noqa: F821
+
+
+def pick(rule, *, damped=False, largest=True, n_modes=None):
+    """The configured run with this rule (damped or not) and N_mod (default: the
+    configured gas.n_modes), of the largest (or smallest) N."""
+    n_modes = N_MODES if n_modes is None else n_modes
+    mine = [r for r in RUNS if r.attrs["rule"] == rule and r.attrs["n_modes"] == n_modes
             and np.isfinite(r.attrs["damping_time"]) == damped]  # fmt: skip
     if not mine:
         return None
@@ -85,8 +90,8 @@ def fig_3_2(fig):
     ax.legend(fontsize=8, frameon=False, loc="upper left")
 
 
-def space_time(fig, ds, title):
-    ax = fig.subplots()
+def space_time(fig, ds, title, ax=None):
+    ax = fig.subplots() if ax is None else ax
     t = ds.time.values
     lin = np.linspace(0, t[-1], 200)
     rho = np.array([ds.density.values[np.searchsorted(t, s)] for s in lin])
@@ -134,9 +139,9 @@ def fig_3_5(fig):
                  f"correlation coefficient {r:.2f}", fontsize=10)  # fmt: skip
 
 
-def fig_3_6(fig):
-    ds = pick("exact")
-    ax = fig.subplots()
+def fig_3_6(fig, ds=None, ax=None):
+    ds = pick("exact") if ds is None else ds
+    ax = fig.subplots() if ax is None else ax
     k = 0  # the thesis' t = 14 000
     v = ds.velocity_bin.values
     cluster = f"largest cluster ({int(ds.cluster_size[k])} particles)"
@@ -162,6 +167,26 @@ def fig_3_7(fig):
     ax.set_ylabel("g(x)")
     ax.set_title(f"Fig. 3.7: pair correlation, t = {float(ds.snapshot_time[0]):g}, {label(ds)}",
                  fontsize=10)  # fmt: skip
+
+
+def gas_clusters(fig):
+    """Figs. 3.3, 3.4, 3.6 and 3.5 again, for the run with a non-default N_mod."""
+    ds = next(r for r in RUNS if r.attrs["n_modes"] != N_MODES)
+    (a, b), (c, d) = fig.subplots(2, 2)
+    space_time(fig, ds, f"N_mod = {ds.attrs['n_modes']}", ax=a)
+    b.plot(ds.position[0], ds.velocity[0], ",", color="k")
+    b.set_xlabel("x")
+    b.set_ylabel("v")
+    b.set_title(f"phase space, t = {float(ds.snapshot_time[0]):g}", fontsize=9)
+    fig_3_6(fig, ds=ds, ax=c)
+    c.set_title(f"velocities, t = {float(ds.snapshot_time[0]):g}", fontsize=9)
+    k = ds.snapshot_time.size - 1
+    d.plot(ds.x, ds.snapshot_density[k], "-", color="k", label="density")
+    twin = d.twinx()
+    twin.plot(ds.x, ds.local_kinetic_energy[k], "--", color="C3", lw=0.8)
+    d.set_xlabel("x")
+    d.set_title(f"density (solid), local energy (dashed), t = {float(ds.snapshot_time[k]):g}",
+                fontsize=9)  # fmt: skip
 
 
 def fig_3_9(fig):
@@ -238,7 +263,7 @@ def gas_ensemble(fig):
     ax2.set_xlabel("t")
 
 
-fig = plt.figure(figsize=(11 if FIGURE in ("fig_3_4", "gas_ensemble") else 7, 4.5),
-                 layout="constrained")  # fmt: skip
+size = {"fig_3_4": (11, 4.5), "gas_ensemble": (11, 4.5), "gas_clusters": (11, 8)}
+fig = plt.figure(figsize=size.get(FIGURE, (7, 4.5)), layout="constrained")
 globals()[FIGURE](fig)
 save_figure(fig, snakemake.output[0])  # noqa: F821
