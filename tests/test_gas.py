@@ -122,3 +122,16 @@ def test_cluster_count_on_the_ring():
     rho[[0, 1, 5, 9]] = 3.0  # bins 9, 0, 1 form one cluster across the seam; bin 5 another
     assert cluster_count(rho) == 2
     assert cluster_count(np.full(10, 3.0)) == 1
+
+
+def test_particle_order_never_changes():
+    """Particle i always has i + 1 as its right neighbour: the gaps (x_{i+1} − x_i) mod L
+    add up to one winding, L, at every snapshot (a swapped pair would add another L)."""
+    times = np.linspace(10.0, 400.0, 40)
+    ds = simulate(200, rule="approximate", pbeta=PBETA, t_max=400.0, seed=3,
+                  snapshot_times=times)  # fmt: skip
+    length = 200.0
+    for k in range(times.size):
+        x = ds.position.isel(snapshot_time=k).values
+        gaps = np.mod(np.diff(np.append(x, x[0])), length)
+        assert gaps.sum() == pytest.approx(length, rel=1e-9)
