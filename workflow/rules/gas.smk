@@ -47,6 +47,9 @@ rule gas_run:
     wildcard_constraints:
         name="|".join(list(GAS["runs"]) + GAS_SWEEP),
     threads: 1
+    # The exact N = 10^4 run is the longest job of the default reproduction (42 min) and
+    # needs no input: starting it first keeps the whole run close to its length.
+    priority: 20
     resources:
         mem_mb=2000,
         runtime=120,
