@@ -12,8 +12,8 @@ import argparse
 import sys
 from pathlib import Path
 
-from restitution.gas.benchmark import benchmark_event_loop
-from restitution.io import read_dataset, write_dataset
+from restitution.gas.benchmark import benchmark_event_loop, fitted_pbeta
+from restitution.io import write_dataset
 
 
 def main(argv=None):
@@ -22,10 +22,7 @@ def main(argv=None):
     parser.add_argument("--out", default="benchmarks/out")
     parser.add_argument("--fit", default="results/thesis/pbeta/fit_4-5.nc")
     args = parser.parse_args(argv)
-    pbeta = {"form": "thesis", "a": 3.2223, "b": 40.267}
-    if Path(args.fit).exists():
-        a, b = read_dataset(args.fit).value.sel(form="thesis").values
-        pbeta = {"form": "thesis", "a": float(a), "b": float(b)}
+    pbeta = fitted_pbeta(args.fit)
     ds = benchmark_event_loop(args.sizes, pbeta=pbeta, log=lambda m: print(m, file=sys.stderr))
     path = write_dataset(ds, Path(args.out) / "event_loop.nc", config=vars(args), seed=0)
     print(ds.collisions_per_second.to_pandas().to_string(float_format=lambda x: f"{x:.3g}"))

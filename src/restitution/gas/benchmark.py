@@ -13,7 +13,23 @@ from .queue import tree_arrays
 from .ring import init_queue, run_events, run_events_scan
 from .rules import RULES
 
-__all__ = ["benchmark_density_modes", "benchmark_event_loop"]
+__all__ = ["benchmark_density_modes", "benchmark_event_loop", "fitted_pbeta"]
+
+# The thesis-form fit to the gamma = 4/5 Monte-Carlo of the default run (README), for
+# benchmarks run before the workflow has made results/thesis/pbeta/fit_4-5.nc.
+DEFAULT_PBETA = {"form": "thesis", "a": 3.2223, "b": 40.267}
+
+
+def fitted_pbeta(path):
+    """The thesis form's (a, b) from a ``pbeta_fit`` output, or ``DEFAULT_PBETA``."""
+    from pathlib import Path
+
+    from ..io import read_dataset
+
+    if not Path(path).exists():
+        return dict(DEFAULT_PBETA)
+    a, b = read_dataset(path).value.sel(form="thesis").values
+    return {"form": "thesis", "a": float(a), "b": float(b)}
 
 
 def _state(n, seed, gamma):
