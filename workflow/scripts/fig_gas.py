@@ -160,13 +160,17 @@ def fig_3_6(fig, ds=None, ax=None):
 
 
 def fig_3_7(fig):
-    ds = pick("exact")
     ax = fig.subplots()
-    ax.loglog(ds.distance, ds.pair_correlation[0], "o-", ms=2)
+    others = [r for r in RUNS if r.attrs["n_modes"] != N_MODES and "snapshot_time" in r.dims]
+    for ds in [pick("exact"), *others]:
+        ax.loglog(ds.distance, ds.pair_correlation[0], "o-", ms=2,
+                  label=f"{label(ds)}, N_mod = {ds.attrs['n_modes']}, "
+                        f"t = {float(ds.snapshot_time[0]):g}")  # fmt: skip
+    ax.axhline(1, color="k", lw=0.6)
     ax.set_xlabel("x")
     ax.set_ylabel("g(x)")
-    ax.set_title(f"Fig. 3.7: pair correlation, t = {float(ds.snapshot_time[0]):g}, {label(ds)}",
-                 fontsize=10)  # fmt: skip
+    ax.legend(fontsize=8, frameon=False)
+    ax.set_title("Fig. 3.7: pair correlation g(x) (1 for an ideal gas)", fontsize=10)
 
 
 def gas_clusters(fig):
