@@ -24,26 +24,30 @@ temperature = 2 * float(run.kinetic_energy.mean()) / run.attrs["n_particles"]
 c_ad, c_iso = adiabatic_sound_speed(temperature, n_modes, parse_gamma(run.attrs["gamma"]).gamma)
 
 
-def measure(part):
-    fits = fit_sound_modes(intermediate_scattering_function(part), speed_guess=c_ad,
-                           periods=opts["fit_periods"])  # fmt: skip
+def measure(part, fkt=None):
+    """Fits of F(k, t) of ``part`` and the sound speed from them (fkt: if already known)."""
+    fkt = intermediate_scattering_function(part) if fkt is None else fkt
+    fits = fit_sound_modes(fkt, speed_guess=c_ad, periods=opts["fit_periods"])
     return fits, sound_speed(fits, k_max=opts["k_max"], min_periods=opts["min_periods"])
 
 
 fkt = intermediate_scattering_function(run)
-fits, result = measure(run)
+fits, result = measure(run, fkt)
 blocks = block_fits(run, blocks=opts["blocks"], speed_guess=c_ad, periods=opts["fit_periods"])
 batch_err = blocks.std("block", ddof=1) / np.sqrt(opts["blocks"])
 log.info("c_s = %.4f +- %.4f from %d modes (adiabatic %.4f, isothermal %.4f); "
          "width ~ k^%.3f +- %.3f", result["speed"], result["speed_err"], result["n_modes_used"],
          c_ad, c_iso, result["width_exponent"], result["width_exponent_err"])  # fmt: skip
 
-# Convergence: the first 1/2^j of the run, and every stride-th sample of the whole run.
+# Convergence: the first 1/2^j of the run, and every stride-th sample of the whole run
+# (j = 0 and stride 1 are the whole run, measured above).
 samples = run.sizes["time_sample"]
 fractions = [2.0**-j for j in range(6) if samples * 2.0**-j >= 64]
-by_length = [measure(run.isel(time_sample=slice(0, int(samples * f))))[1] for f in fractions]
+by_length = [result] + [measure(run.isel(time_sample=slice(0, int(samples * f))))[1]
+                        for f in fractions[1:]]  # fmt: skip
 strides = [1, 2, 4]
-by_stride = [measure(run.isel(time_sample=slice(None, None, s)))[1] for s in strides]
+by_stride = [result] + [measure(run.isel(time_sample=slice(None, None, s)))[1]
+                        for s in strides[1:]]  # fmt: skip
 run_time = float(run.time_sample[-1] - run.time_sample[0])
 
 
