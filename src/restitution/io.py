@@ -35,6 +35,7 @@ from restitution import __version__
 
 __all__ = [
     "check_metadata",
+    "finish_axes",
     "git_revision",
     "provenance_attrs",
     "read_dataset",
@@ -449,6 +450,17 @@ def read_dataset(path: str | os.PathLike[str]) -> xr.Dataset:
     with xr.open_dataset(path, engine="netcdf4") as ds:
         loaded = ds.load()
     return _decode_complex(loaded)
+
+
+def finish_axes(ax: Any, xlabel: str, ylabel: str, title: str, *, legend: bool = True,
+                fontsize: float = 10) -> None:  # fmt: skip
+    """Label a panel the way every figure of the pipeline does: axis labels, a title of
+    ``fontsize`` and, if ``legend``, a frameless legend in 8 pt."""
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
+    ax.set_title(title, fontsize=fontsize)
+    if legend:
+        ax.legend(fontsize=8, frameon=False)
 
 
 def save_figure(fig: Any, path: str | os.PathLike[str]) -> list[Path]:

@@ -8,7 +8,7 @@ import numpy as np  # noqa: E402
 from matplotlib.colors import LogNorm  # noqa: E402
 
 from restitution.gas.brillouin import sound_mode_model  # noqa: E402
-from restitution.io import read_dataset, save_figure  # noqa: E402
+from restitution.io import finish_axes, read_dataset, save_figure  # noqa: E402
 
 runs = {("elastic" if r.attrs["gamma"] == "1/1" else "vibrating"): r
         for r in (read_dataset(p) for p in snakemake.input.runs)}  # noqa: F821  # fmt: skip
@@ -24,9 +24,9 @@ def fig_3_10(fig):
     lin = ds.time.values
     mesh = ax.pcolormesh(ds.x, lin, ds.density, cmap="gray_r", shading="auto")
     fig.colorbar(mesh, ax=ax, label="coarse-grained density")
-    ax.set_xlabel("x")
-    ax.set_ylabel("t")
-    ax.set_title("Fig. 3.10: equilibrium gas of vibrating rods (sound stripes)", fontsize=10)
+    finish_axes(
+        ax, "x", "t", "Fig. 3.10: equilibrium gas of vibrating rods (sound stripes)", legend=False
+    )
 
 
 def fig_3_11(fig):
@@ -55,11 +55,13 @@ def fig_3_12(fig):
     ax.plot(kk, S["adiabatic_sound_speed"] * kk, "k-", lw=0.8, label="adiabatic")
     ax.plot(kk, S["isothermal_sound_speed"] * kk, "k--", lw=0.8, label="isothermal")
     ax.plot(kk, np.sqrt(0.5) * kk, ":", color="C3", lw=0.8, label=r"thesis $\sqrt{1/2}$")
-    ax.set_xlabel("k")
-    ax.set_ylabel(r"$\omega_{max}$")
-    ax.set_title(f"Fig. 3.12: c_s = {S['sound_speed']:.4f} ± {S['sound_speed_err']:.4f} "
-                 f"(adiabatic {S['adiabatic_sound_speed']:.4f})", fontsize=10)  # fmt: skip
-    ax.legend(fontsize=8, frameon=False)
+    finish_axes(
+        ax,
+        "k",
+        r"$\omega_{max}$",
+        f"Fig. 3.12: c_s = {S['sound_speed']:.4f} ± "
+        f"{S['sound_speed_err']:.4f} (adiabatic {S['adiabatic_sound_speed']:.4f})",
+    )
 
 
 def dsf_width(fig):
@@ -78,11 +80,13 @@ def dsf_width(fig):
         ax.plot(k, g0 * (k / k0) ** 1.5, "k:", lw=0.8, label=r"$\propto k^{3/2}$ (KPZ)")
     ax.set_xscale("log")
     ax.set_yscale("log")
-    ax.set_xlabel("k")
-    ax.set_ylabel(r"$\Gamma$")
-    ax.set_title(f"Brillouin width: exponent {S['width_exponent']:.3f} ± "
-                 f"{S['width_exponent_err']:.3f} over the k used", fontsize=10)  # fmt: skip
-    ax.legend(fontsize=8, frameon=False)
+    finish_axes(
+        ax,
+        "k",
+        r"$\Gamma$",
+        f"Brillouin width: exponent {S['width_exponent']:.3f} ± "
+        f"{S['width_exponent_err']:.3f} over the k used",
+    )
 
 
 def dsf_fkt(fig):
@@ -96,10 +100,9 @@ def dsf_fkt(fig):
         line = ax.plot(lag, f[i] / f[i, 0], lw=0.6, label=f"k = {float(f.k[i]):.4g}")
         ax.plot(lag, model[i], "--", lw=0.8, color=line[0].get_color())
     ax.set_xlim(0, min(lag[-1], 6 * 2 * np.pi / float(snd.sound_frequency[picks[0] - 1])))
-    ax.set_xlabel("t")
-    ax.set_ylabel("F(k, t) / S(k)")
-    ax.set_title("intermediate scattering function (dashed: hydrodynamic fit)", fontsize=10)
-    ax.legend(fontsize=8, frameon=False)
+    finish_axes(
+        ax, "t", "F(k, t) / S(k)", "intermediate scattering function (dashed: hydrodynamic fit)"
+    )
 
 
 def dsf_convergence(fig):
@@ -136,10 +139,7 @@ def dsf_static(fig):
     for system in ("elastic", "vibrating"):
         ax.plot(sp.k, sp.static_structure_factor.sel(system=system), "o-", ms=3, label=system)
     ax.axhline(1, color="k", lw=0.6)
-    ax.set_xlabel("k")
-    ax.set_ylabel("S(k)")
-    ax.set_title("static structure factor", fontsize=10)
-    ax.legend(fontsize=8, frameon=False)
+    finish_axes(ax, "k", "S(k)", "static structure factor")
 
 
 fig = plt.figure(figsize=(11 if FIGURE in ("fig_3_11", "dsf_convergence") else 7, 4.5),

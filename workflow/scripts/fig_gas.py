@@ -6,7 +6,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from restitution.io import read_dataset, save_figure  # noqa: E402
+from restitution.io import finish_axes, read_dataset, save_figure  # noqa: E402
 
 RUNS = [read_dataset(p) for p in snakemake.input.runs]  # noqa: F821
 SWEEP = [read_dataset(p) for p in snakemake.input.sweep]  # noqa: F821
@@ -38,6 +38,9 @@ def label(ds):
     return f"{ds.attrs['rule']}, N = {ds.attrs['n_particles']}"
 
 
+ENERGY = r"$E_{kin}/N$"
+
+
 def distinct(*runs):
     seen, out = set(), []
     for ds in runs:
@@ -63,10 +66,7 @@ def fig_3_1(fig):
                   label=r"$T_B/2$ (per quadratic d.o.f.), " + label(small))  # fmt: skip
         ax.axhline(small.attrs["stationary_kinetic_energy"] / small.attrs["n_particles"],
                    color="0.5", lw=0.6, ls=":", label="equipartition")  # fmt: skip
-    ax.set_xlabel("t")
-    ax.set_ylabel(r"$E_{kin}/N$")
-    ax.legend(fontsize=8, frameon=False)
-    ax.set_title("Fig. 3.1: kinetic energy per particle", fontsize=10)
+    finish_axes(ax, "t", ENERGY, "Fig. 3.1: kinetic energy per particle")
 
 
 def fig_3_2(fig):
@@ -84,9 +84,8 @@ def fig_3_2(fig):
             inset.plot(ds.time[1:], ds.collisions[1:], style, label=ds.attrs["rule"])
     inset.set_yscale("log")
     inset.legend(fontsize=6)
-    ax.set_xlabel("t")
-    ax.set_ylabel("collisions")
-    ax.set_title(r"Fig. 3.2: collisions; dotted: stationary rate $N\sqrt{T/2\pi}$", fontsize=10)
+    title = r"Fig. 3.2: collisions; dotted: stationary rate $N\sqrt{T/2\pi}$"
+    finish_axes(ax, "t", "collisions", title, legend=False)
     ax.legend(fontsize=8, frameon=False, loc="upper left")
 
 
@@ -98,9 +97,7 @@ def space_time(fig, ds, title, ax=None):
     mesh = ax.pcolormesh(ds.x, lin, rho, cmap="gray_r", vmin=0, vmax=min(5, rho.max()),
                          shading="auto")  # fmt: skip
     fig.colorbar(mesh, ax=ax, label="coarse-grained density")
-    ax.set_xlabel("x")
-    ax.set_ylabel("t")
-    ax.set_title(f"{title}: {label(ds)}", fontsize=10)
+    finish_axes(ax, "x", "t", f"{title}: {label(ds)}", legend=False)
 
 
 def fig_3_3(fig):
@@ -115,34 +112,44 @@ def fig_3_4(fig):
     ds = next((r for r in (pick("exact"), pick("approximate")) if "snapshot_time" in r.dims), None)
     axes = fig.subplots(1, max(1, ds.snapshot_time.size), squeeze=False)[0]
     for ax, k in zip(axes, range(ds.snapshot_time.size), strict=False):
-        ax.plot(ds.position[k], ds.velocity[k], ",", color="k")
-        ax.set_xlabel("x")
-        ax.set_ylabel("v")
-        ax.set_title(f"Fig. 3.4: t = {float(ds.snapshot_time[k]):g}, {label(ds)}", fontsize=9)
+        phase_space(ax, ds, k, f"Fig. 3.4: t = {float(ds.snapshot_time[k]):g}, {label(ds)}")
 
 
-def fig_3_5(fig):
-    ds = pick("exact")
-    ax = fig.subplots()
-    k = ds.snapshot_time.size - 1  # the thesis shows a late, strongly clustered state
+def phase_space(ax, ds, k, title):
+    ax.plot(ds.position[k], ds.velocity[k], ",", color="k")
+    finish_axes(ax, "x", "v", title, legend=False, fontsize=9)
+
+
+def density_and_energy(ax, ds, k):
+    """Density (solid) and local kinetic energy (dashed) at snapshot k; returns their
+    correlation coefficient over the bins."""
     ax.plot(ds.x, ds.snapshot_density[k], "-", color="k", label="density")
-    ax.set_xlabel("x")
-    ax.set_ylabel("particles per unit length")
     twin = ax.twinx()
     twin.plot(ds.x, ds.local_kinetic_energy[k], "--", color="C3", label="local kinetic energy")
     twin.set_ylabel("kinetic energy per particle", color="C3")
     rho = ds.snapshot_density[k].values
     e = ds.local_kinetic_energy[k].values
     ok = np.isfinite(e) & (rho > 0)
-    r = np.corrcoef(rho[ok], e[ok])[0, 1]
-    ax.set_title(f"Fig. 3.5: t = {float(ds.snapshot_time[k]):g}, {label(ds)}; "
-                 f"correlation coefficient {r:.2f}", fontsize=10)  # fmt: skip
+    return np.corrcoef(rho[ok], e[ok])[0, 1]
 
 
-def fig_3_6(fig, ds=None, ax=None):
-    ds = pick("exact") if ds is None else ds
-    ax = fig.subplots() if ax is None else ax
-    k = 0  # the thesis' t = 14 000
+def fig_3_5(fig):
+    ds = pick("exact")
+    ax = fig.subplots()
+    k = ds.snapshot_time.size - 1  # the thesis shows a late, strongly clustered state
+    r = density_and_energy(ax, ds, k)
+    finish_axes(
+        ax,
+        "x",
+        "particles per unit length",
+        f"Fig. 3.5: t = {float(ds.snapshot_time[k]):g}, "
+        f"{label(ds)}; correlation coefficient {r:.2f}",
+        legend=False,
+    )
+
+
+def velocity_distributions(ax, ds, k):
+    """All rods and the largest cluster at snapshot k, each with a Gaussian of its variance."""
     v = ds.velocity_bin.values
     cluster = f"largest cluster ({int(ds.cluster_size[k])} particles)"
     for var, marker, what in (("velocity_distribution", "o", "all particles"),
@@ -152,11 +159,20 @@ def fig_3_6(fig, ds=None, ax=None):
         var_v = np.sum(p * v**2) / np.sum(p)
         ax.semilogy(v, np.exp(-(v**2) / (2 * var_v)) / np.sqrt(2 * np.pi * var_v), "-",
                     lw=0.7, color=ax.lines[-1].get_color())  # fmt: skip
-    ax.set_xlabel("v")
-    ax.set_ylabel("probability density")
-    ax.legend(fontsize=8, frameon=False)
-    ax.set_title(f"Fig. 3.6: t = {float(ds.snapshot_time[k]):g}, {label(ds)}; "
-                 "lines: Gaussians of the same variance", fontsize=10)  # fmt: skip
+
+
+def fig_3_6(fig):
+    ds = pick("exact")
+    ax = fig.subplots()
+    k = 0  # the thesis' t = 14 000
+    velocity_distributions(ax, ds, k)
+    finish_axes(
+        ax,
+        "v",
+        "probability density",
+        f"Fig. 3.6: t = {float(ds.snapshot_time[k]):g}, "
+        f"{label(ds)}; lines: Gaussians of the same variance",
+    )
 
 
 def fig_3_7(fig):
@@ -167,10 +183,7 @@ def fig_3_7(fig):
                   label=f"{label(ds)}, N_mod = {ds.attrs['n_modes']}, "
                         f"t = {float(ds.snapshot_time[0]):g}")  # fmt: skip
     ax.axhline(1, color="k", lw=0.6)
-    ax.set_xlabel("x")
-    ax.set_ylabel("g(x)")
-    ax.legend(fontsize=8, frameon=False)
-    ax.set_title("Fig. 3.7: pair correlation g(x) (1 for an ideal gas)", fontsize=10)
+    finish_axes(ax, "x", "g(x)", "Fig. 3.7: pair correlation g(x) (1 for an ideal gas)")
 
 
 def gas_clusters(fig):
@@ -178,19 +191,19 @@ def gas_clusters(fig):
     ds = next(r for r in RUNS if r.attrs["n_modes"] != N_MODES)
     (a, b), (c, d) = fig.subplots(2, 2)
     space_time(fig, ds, f"N_mod = {ds.attrs['n_modes']}", ax=a)
-    b.plot(ds.position[0], ds.velocity[0], ",", color="k")
-    b.set_xlabel("x")
-    b.set_ylabel("v")
-    b.set_title(f"phase space, t = {float(ds.snapshot_time[0]):g}", fontsize=9)
-    fig_3_6(fig, ds=ds, ax=c)
-    c.set_title(f"velocities, t = {float(ds.snapshot_time[0]):g}", fontsize=9)
-    k = ds.snapshot_time.size - 1
-    d.plot(ds.x, ds.snapshot_density[k], "-", color="k", label="density")
-    twin = d.twinx()
-    twin.plot(ds.x, ds.local_kinetic_energy[k], "--", color="C3", lw=0.8)
-    d.set_xlabel("x")
-    d.set_title(f"density (solid), local energy (dashed), t = {float(ds.snapshot_time[k]):g}",
-                fontsize=9)  # fmt: skip
+    t0, t1 = float(ds.snapshot_time[0]), float(ds.snapshot_time[-1])
+    phase_space(b, ds, 0, f"phase space, t = {t0:g}")
+    velocity_distributions(c, ds, 0)
+    finish_axes(c, "v", "probability density", f"velocities, t = {t0:g}", fontsize=9)
+    r = density_and_energy(d, ds, ds.snapshot_time.size - 1)
+    finish_axes(
+        d,
+        "x",
+        "particles per unit length",
+        f"density (solid), local energy (dashed), t = {t1:g}; correlation {r:.2f}",
+        legend=False,
+        fontsize=9,
+    )
 
 
 def fig_3_9(fig):
@@ -205,10 +218,7 @@ def fig_3_8(fig):
             ax.loglog(t, e, lw=lw, label=label(ds))
             eq = ds.attrs["stationary_kinetic_energy"] / ds.attrs["n_particles"]
     ax.axhline(eq, color="k", lw=0.6, label="equilibrium")
-    ax.set_xlabel("t")
-    ax.set_ylabel(r"$E_{kin}/N$")
-    ax.legend(fontsize=8, frameon=False)
-    ax.set_title("Fig. 3.8: exact vs approximate rule", fontsize=10)
+    finish_axes(ax, "t", ENERGY, "Fig. 3.8: exact vs approximate rule")
 
 
 def fig_3_14(fig):
@@ -216,8 +226,6 @@ def fig_3_14(fig):
     ds = pick("approximate", damped=True)
     t, e = per_particle(ds)
     ax.loglog(t, e)
-    ax.set_xlabel("t")
-    ax.set_ylabel(r"$E_{kin}/N$")
     if "clusters" in ds:
         twin = ax.twinx()
         twin.step(ds.time[1:], ds.clusters[1:], where="post", color="C1", lw=0.8)
@@ -225,8 +233,13 @@ def fig_3_14(fig):
         one = ds.time.values[(ds.clusters.values == 1) & (ds.time.values > 0)]
         if one.size and (ds.clusters.values[ds.time.values >= one[0]] == 1).all():
             ax.axvline(one[0], color="C1", lw=0.6, ls=":")
-    ax.set_title(f"Fig. 3.14: damped, tau = {ds.attrs['damping_time']:g}, {label(ds)}",
-                 fontsize=10)  # fmt: skip
+    finish_axes(
+        ax,
+        "t",
+        ENERGY,
+        f"Fig. 3.14: damped, tau = {ds.attrs['damping_time']:g}, {label(ds)}",
+        legend=False,
+    )
 
 
 def gas_n_modes(fig):
@@ -236,10 +249,7 @@ def gas_n_modes(fig):
         line = ax.loglog(t, e, label=rf"$N_{{mod}}={ds.attrs['n_modes']}$")
         ax.axhline(ds.attrs["stationary_kinetic_energy"] / ds.attrs["n_particles"],
                    color=line[0].get_color(), lw=0.6, ls=":")  # fmt: skip
-    ax.set_xlabel("t")
-    ax.set_ylabel(r"$E_{kin}/N$")
-    ax.legend(fontsize=8, frameon=False)
-    ax.set_title("cooling for several N_mod (dotted: equipartition)", fontsize=10)
+    finish_axes(ax, "t", ENERGY, "cooling for several N_mod (dotted: equipartition)")
 
 
 def gas_ensemble(fig):
@@ -252,9 +262,7 @@ def gas_ensemble(fig):
         wall = float(ENSEMBLE.wall_time_s.sel(rule=rule))
         ax1.loglog(t[keep], m, label=f"{rule} ({wall:.3g} s per run)")
         ax1.fill_between(t[keep], m - 2 * s, m + 2 * s, alpha=0.3)
-    ax1.set_xlabel("t")
-    ax1.set_ylabel(r"ensemble mean $E_{kin}/N$ ($\pm 2\sigma$)")
-    ax1.legend(fontsize=8, frameon=False)
+    finish_axes(ax1, "t", r"ensemble mean $E_{kin}/N$ ($\pm 2\sigma$)", "")
     if "difference_in_stderr" in ENSEMBLE:
         ax2.semilogx(t[keep], ENSEMBLE.difference_in_stderr.values[keep])
         ax2.axhline(2, color="k", lw=0.6, ls="--")
