@@ -3,10 +3,12 @@
 from __future__ import annotations
 
 import time
+from pathlib import Path
 
 import numpy as np
 import xarray as xr
 
+from ..io import read_dataset
 from ..rods.ratios import parse_gamma
 from . import simulation
 from .queue import tree_arrays
@@ -22,10 +24,6 @@ DEFAULT_PBETA = {"form": "thesis", "a": 3.2223, "b": 40.267}
 
 def fitted_pbeta(path):
     """The thesis form's (a, b) from a ``pbeta_fit`` output, or ``DEFAULT_PBETA``."""
-    from pathlib import Path
-
-    from ..io import read_dataset
-
     if not Path(path).exists():
         return dict(DEFAULT_PBETA)
     a, b = read_dataset(path).value.sel(form="thesis").values
