@@ -25,6 +25,8 @@ gas:
   gamma: "4/5"
   n_modes: 10             # N_mod (not stated in the thesis): bath holds 20/21 of the energy
   exact_resolution: 400   # points per unit tau of the exact rule (|bias <eps>| < 1e-3, README)
+  pbeta_form: thesis      # analytic p_beta of the approximate rule: thesis (2.68) or generalised
+  pbeta_ks_threshold: 0.05  # record the collisions at beta where the form's KS exceeds this
   benchmark_sizes: [100, 1000, 10000, 100000]   # event loop: tree vs O(N) scan
   runs:
     exact_10k:       {rule: exact, n_particles: 10000, t_max: 1.0e+5, initial: cold,

@@ -23,6 +23,8 @@ gas:
   gamma: "4/5"
   n_modes: 10
   exact_resolution: 200
+  pbeta_form: thesis      # analytic p_beta of the approximate rule: thesis (2.68) or generalised
+  pbeta_ks_threshold: 0.05  # record the collisions at beta where the form's KS exceeds this
   benchmark_sizes: [100, 1000]   # event loop: tree vs O(N) scan
   runs:
     exact_small:       {rule: exact, n_particles: 20, t_max: 20.0, initial: cold,

@@ -7,12 +7,41 @@ import numpy as np
 import pytest
 from scipy import integrate, stats
 
-from restitution.rods.analytic import analytic_cdf, analytic_pdf, f_tilde
+import restitution.rods as rods
+from restitution.rods.analytic import FORM_CODES, FORMS, analytic_cdf, analytic_pdf, f_tilde
 from restitution.rods.sampling import build_table, sample_analytic
 
 REPO = Path(__file__).resolve().parents[1]
 GAMMA, XI, C = "4/5", 1 / 8, (2 * np.log(0.8)) ** 2
 PARAMS = [(1.0, 1.0), (0.3, 2.0), (1.0, 3.0)]
+#: The generalised form near its γ = 4/5 fit, and two points far from it.
+GENERALISED = [
+    {"k": 1.0, "alpha": 0.5, "nu": 6.4, "delta": 0.035},
+    {"k": 0.2, "alpha": 0.8, "nu": 1.0, "delta": -0.1},
+    {"k": 5.0, "alpha": 0.3, "nu": 3.0, "delta": 0.1},
+]
+#: (a, b, form, further parameters) for the exact-property tests: every form.
+CASES = [(a, b, "thesis", {}) for a, b in PARAMS] + [
+    (2.0, 45.0, "generalised", GENERALISED[0]),
+    (0.5, 5.0, "generalised", GENERALISED[1]),
+    (8.0, 100.0, "generalised", GENERALISED[2]),
+]
+CASE_IDS = [f"{c[2]}-{i}" for i, c in enumerate(CASES)]
+
+
+def _theta(a, b, form, params):
+    return np.array([a, b, *(params[n] for n in FORMS[form][2:])])
+
+
+def _ft(z, y, a, b, form, params):
+    return f_tilde(z, y, FORM_CODES[form], _theta(a, b, form, params), XI, C)
+
+
+def test_public_names():
+    """The contract names of the issue are importable from restitution.rods."""
+    for name in ("sample_exact", "analytic_pdf", "analytic_cdf", "sample_analytic",
+                 "fit_analytic", "collision_trajectory"):  # fmt: skip
+        assert callable(getattr(rods, name)), name
 
 
 def test_generated_module_is_current():
@@ -28,17 +57,23 @@ def test_generated_module_is_current():
     derive = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(derive)
     rng = np.random.default_rng(0)
-    args = (rng.uniform(0.05, 20, 30), rng.uniform(0, 30, 30), 1.3, 0.7, XI, C)
+    zs, ys = rng.uniform(0.05, 20, 30), rng.uniform(0, 30, 30)
+    theta = {"thesis": np.array([1.3, 0.7]),
+             "generalised": np.array([1.3, 0.7, 0.9, 0.45, 2.5, 0.05])}  # fmt: skip
+    assert set(derive.PARAMETERS) == set(FORMS)
     for name, expr in derive.exprs.items():
-        fresh = sp.lambdify((derive.z, derive.y, derive.a, derive.b, derive.xi, derive.c), expr)
+        form = name.split("_")[0]
+        fresh = sp.lambdify((derive.z, derive.y, *derive.PARAMETERS[form], derive.xi, derive.c),
+                            expr)  # fmt: skip
         kernel = getattr(gen, name)
-        for i in range(30):
-            point = (args[0][i], args[1][i], *args[2:])
-            assert kernel(*point) == pytest.approx(fresh(*point), rel=1e-9, abs=1e-12), name
+        for z, y in zip(zs, ys, strict=True):
+            assert kernel(z, y, theta[form], XI, C) == pytest.approx(
+                fresh(z, y, *theta[form], XI, C), rel=1e-9, abs=1e-12
+            ), name
 
 
-@pytest.mark.parametrize(("a", "b"), PARAMS)
-def test_derivatives_match_finite_differences(a, b):
+@pytest.mark.parametrize(("a", "b", "form", "params"), CASES, ids=CASE_IDS)
+def test_derivatives_match_finite_differences(a, b, form, params):
     """∂f̃/∂z, ∂²f̃/∂z², ∂²f̃/∂z∂y against 6th/4th-order central differences."""
     rng = np.random.default_rng(1)
     # Both sides of z = γ² … γ⁻² (inner/outer forms), inside ξ² < z < ξ⁻².
@@ -47,11 +82,14 @@ def test_derivatives_match_finite_differences(a, b):
                          np.exp(rng.uniform(np.log(1.7), np.log(50), 20))])  # fmt: skip
     ys = np.exp(rng.uniform(np.log(0.05), np.log(50), zs.size))
 
+    def ft(z, y):
+        return _ft(z, y, a, b, form, params)
+
     def f(z, y):
-        return f_tilde(z, y, a, b, XI, C)[0]
+        return ft(z, y)[0]
 
     for z, y in zip(zs, ys, strict=True):
-        _, fz, fzz, fzy = f_tilde(z, y, a, b, XI, C)
+        _, fz, fzz, fzy = ft(z, y)
         hz, hy = 1e-3 * z, 1e-3 * y
         d1 = (
             f(z + 3 * hz, y) - 9 * f(z + 2 * hz, y) + 45 * f(z + hz, y)
@@ -60,74 +98,162 @@ def test_derivatives_match_finite_differences(a, b):
         d2 = (-f(z + 2 * hz, y) + 16 * f(z + hz, y) - 30 * f(z, y) + 16 * f(z - hz, y)
               - f(z - 2 * hz, y)) / (12 * hz**2)  # fmt: skip
         dzy = (
-            (f_tilde(z, y + hy, a, b, XI, C)[1] - f_tilde(z, y - hy, a, b, XI, C)[1]) * 8
-            - (f_tilde(z, y + 2 * hy, a, b, XI, C)[1] - f_tilde(z, y - 2 * hy, a, b, XI, C)[1])
+            (ft(z, y + hy)[1] - ft(z, y - hy)[1]) * 8
+            - (ft(z, y + 2 * hy)[1] - ft(z, y - 2 * hy)[1])
         ) / (12 * hy)
         assert fz == pytest.approx(d1, rel=1e-7, abs=1e-9)
         assert fzz == pytest.approx(d2, rel=1e-5, abs=1e-6)
         assert fzy == pytest.approx(dzy, rel=1e-6, abs=1e-8)
 
 
-def test_symmetry_of_f():
+@pytest.mark.parametrize(("a", "b", "form", "params"), CASES, ids=CASE_IDS)
+def test_symmetry_of_f(a, b, form, params):
     """f(x, y) = f(y, x) ⇔ f̃(z, y) = z f̃(1/z, zy) (after eq. 2.61)."""
     rng = np.random.default_rng(2)
     for z, y in zip(np.exp(rng.uniform(-4, 4, 50)), np.exp(rng.uniform(-3, 4, 50)), strict=True):
-        assert f_tilde(z, y, 1.0, 1.0, XI, C)[0] == pytest.approx(
-            z * f_tilde(1 / z, z * y, 1.0, 1.0, XI, C)[0], rel=1e-12
+        assert _ft(z, y, a, b, form, params)[0] == pytest.approx(
+            z * _ft(1 / z, z * y, a, b, form, params)[0], rel=1e-12
         )
 
 
-@pytest.mark.parametrize(("a", "b"), PARAMS)
+@pytest.mark.parametrize(("a", "b", "form", "params"), CASES, ids=CASE_IDS)
 @pytest.mark.parametrize("beta", [0.0, 0.1, 1.0, 10.0, 100.0, 1000.0])
-def test_normalised_and_cdf_is_integral(beta, a, b):
+def test_normalised_and_cdf_is_integral(beta, a, b, form, params):
     """∫ p_β dε = 1 (2.39) and D_β(ε) = ∫₀^ε p_β (3.10 vs 2.62)."""
     edges = np.linspace(XI, 1 / XI, 60)
     total = 0.0
     for lo, hi in zip(edges[:-1], edges[1:], strict=True):
-        piece, _ = integrate.quad(lambda e: analytic_pdf(e, beta, GAMMA, a, b), lo, hi,
-                                  limit=200, epsabs=1e-13)  # fmt: skip
+        piece, _ = integrate.quad(
+            lambda e: analytic_pdf(e, beta, GAMMA, a, b, form=form, **params), lo, hi,
+            limit=200, epsabs=1e-13)  # fmt: skip
         total += piece
-        assert analytic_cdf(hi, beta, GAMMA, a, b) == pytest.approx(total, abs=1e-8)
+        assert analytic_cdf(hi, beta, GAMMA, a, b, form=form, **params) == pytest.approx(
+            total, abs=1e-8)  # fmt: skip
     assert total == pytest.approx(1.0, abs=1e-8)
 
 
-@pytest.mark.parametrize(("a", "b"), PARAMS)
-def test_support_and_positivity(a, b):
-    """p_β(ε) = 0 outside [ξ, 1/ξ] (2.43), ≥ 0 inside (2.40), on a dense grid."""
+@pytest.mark.parametrize(("a", "b", "form", "params"), CASES, ids=CASE_IDS)
+def test_support_and_positivity(a, b, form, params):
+    """p_β(ε) = 0 outside [ξ, 1/ξ] (2.43), ≥ 0 inside (2.40), on a dense grid.
+
+    The generalised form's far lower tail at β ≳ 100 is a difference of nearly
+    equal terms: there the double-precision value scatters around its true
+    (positive, ~1e-13 of the peak) value. Positivity is asserted to 1e-12 of
+    each β's peak; :func:`test_tail_rounding_is_rounding` checks the true value.
+    """
     eps = np.linspace(0.01, 10, 3000)[:, None]
     beta = np.geomspace(1e-3, 1e4, 120)[None, :]
-    p = analytic_pdf(eps, beta, GAMMA, a, b)
+    p = analytic_pdf(eps, beta, GAMMA, a, b, form=form, **params)
     outside = (eps < XI) | (eps > 1 / XI)
     assert np.all(p[np.broadcast_to(outside, p.shape)] == 0)
-    assert p.min() >= 0
+    if form == "thesis":
+        assert p.min() >= 0
+    assert np.all(p.min(axis=0) >= -1e-12 * p.max(axis=0))
 
 
-@pytest.mark.parametrize(("a", "b"), PARAMS)
-def test_detailed_balance_to_rounding(a, b):
+def test_generalised_positivity_can_fail():
+    """Positivity is not automatic: a steep lower tail (large ν) with a strong crossover fails.
+
+    (The stability map of the workflow charts where, around the fit.)
+    """
+    eps = np.linspace(0.01, 10, 3000)[:, None]
+    beta = np.geomspace(1e-3, 1e4, 120)[None, :]
+    p = analytic_pdf(eps, beta, GAMMA, 4.0, 20.0, form="generalised",
+                     k=3.0, alpha=0.4, nu=10.0, delta=0.1)  # fmt: skip
+    assert (p.min(axis=0) / p.max(axis=0)).min() < -0.1
+
+
+def test_tail_rounding_is_rounding():
+    """Where the generalised form's density comes out < 0 in double precision, it is > 0.
+
+    Evaluated at 50 digits from the sympy expressions of tools/derive_analytic.py.
+    """
+    import sympy as sp
+
+    spec = importlib.util.spec_from_file_location("derive", REPO / "tools/derive_analytic.py")
+    derive = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(derive)
+    a, b, params = 1.95589, 45.38088, {"k": 1.003, "alpha": 0.50541, "nu": 6.36101,
+                                       "delta": 0.0348}  # fmt: skip
+    eps, beta = 0.35098296875, 1000.0
+    assert analytic_pdf(eps, beta, GAMMA, a, b, form="generalised", **params) < 0
+    values = dict(
+        zip(
+            derive.PARAMETERS["generalised"],
+            (sp.Float(v, 60) for v in (a, b, *params.values())),
+            strict=True,
+        )
+    )
+    values |= {derive.xi: sp.Rational(1, 8), derive.c: (2 * sp.log(sp.Rational(4, 5))) ** 2}
+    e, y = sp.Float(eps, 60), sp.Float(beta, 60) / 2
+    z = e**2
+
+    def ev(name, zz, yy):
+        return sp.N(
+            derive.exprs[f"generalised_{name}"].subs(values).subs({derive.z: zz, derive.y: yy}), 50
+        )
+
+    # ε = 0.351 < γ: z and 1/z both lie outside γ² … γ⁻² (the "outer" branch).
+    fz, fzz, fzy = (ev(f"{q}_outer", z, y) for q in ("ft_z", "ft_zz", "ft_zy"))
+    fzr = ev("ft_z_outer", 1 / z, z * y)
+    weight = sp.exp(y * ((1 - z) - ev("ft_outer", z, y)))
+    exact = weight * (e * y * ((1 + fz) * (1 + fzr) - fzy) + e * z * fzz)
+    assert 0 < float(exact) < 1e-12
+
+
+@pytest.mark.parametrize(("a", "b", "form", "params"), CASES, ids=CASE_IDS)
+def test_detailed_balance_to_rounding(a, b, form, params):
     """p_β(ε) e^{−β} = p_{ε²β}(1/ε) e^{−ε²β} (eq. 2.44)."""
     rng = np.random.default_rng(3)
     eps, beta = rng.uniform(XI, 1 / XI, 2000), np.exp(rng.uniform(-5, 5, 2000))
-    lhs = analytic_pdf(eps, beta, GAMMA, a, b) * np.exp(-beta)
-    rhs = analytic_pdf(1 / eps, eps**2 * beta, GAMMA, a, b) * np.exp(-(eps**2) * beta)
+    forward = analytic_pdf(eps, beta, GAMMA, a, b, form=form, **params)
+    reverse = analytic_pdf(1 / eps, eps**2 * beta, GAMMA, a, b, form=form, **params)
+    lhs, rhs = forward * np.exp(-beta), reverse * np.exp(-(eps**2) * beta)
     keep = lhs > 1e-250
+    if form == "generalised":
+        # Away from the deep lower tail, whose values are rounding (test_support_and_positivity).
+        keep &= (forward > 1e-6) & (reverse > 1e-6)
     np.testing.assert_allclose(lhs[keep], rhs[keep], rtol=1e-9)
 
 
-def test_limits():
+@pytest.mark.parametrize(("a", "b", "form", "params"),
+                         [CASES[0], (2.0, 45.0, "generalised", GENERALISED[0])])  # fmt: skip
+def test_limits(a, b, form, params):
     """Uniform at β = 0 (2.42); δ(ε − γ) at β → ∞ (2.41): ⟨ε⟩ → γ, Var ε → 0."""
     eps = np.linspace(XI + 1e-9, 1 / XI - 1e-9, 101)
-    np.testing.assert_allclose(analytic_pdf(eps, 0.0, GAMMA, 1.0, 1.0), 1 / (1 / XI - XI),
-                               rtol=1e-12)  # fmt: skip
+    np.testing.assert_allclose(analytic_pdf(eps, 0.0, GAMMA, a, b, form=form, **params),
+                               1 / (1 / XI - XI), rtol=1e-12)  # fmt: skip
     means, variances = [], []
     for beta in (1e2, 1e3, 1e4):
         e = np.linspace(XI, 1 / XI, 400001)
-        p = analytic_pdf(e, beta, GAMMA, 1.0, 1.0)
+        p = analytic_pdf(e, beta, GAMMA, a, b, form=form, **params)
         m = integrate.trapezoid(p * e, e)
         means.append(m)
         variances.append(integrate.trapezoid(p * (e - m) ** 2, e))
-    assert abs(means[-1] - 0.8) < abs(means[0] - 0.8) / 10
+    # The thesis form approaches γ like 1/β, the generalised one like β^(−1/2).
+    assert abs(means[-1] - 0.8) < abs(means[0] - 0.8) / (10 if form == "thesis" else 5)
     assert variances[-1] < variances[0] / 20
-    assert np.all(sample_analytic(GAMMA, np.inf, 5, 1.0, 1.0, seed=0) == 0.8)
+    assert np.all(sample_analytic(GAMMA, np.inf, 5, a, b, seed=0, form=form, **params) == 0.8)
+
+
+def test_generalised_width_scales_as_inverse_sqrt_beta():
+    """The point of the generalised form: at α = ½, δ = 0 the width falls like β^(−1/2).
+
+    The thesis form's falls like 1/β (its step at γ narrows, sec. 2.3): the same
+    measurement, the interquartile range between β = 10³ and 10⁴, separates the two.
+    """
+    e = np.linspace(0.7, 0.95, 2000001)
+
+    def iqr(beta, *args, **kw):
+        q = np.interp([0.25, 0.75], analytic_cdf(e, beta, GAMMA, *args, **kw), e)
+        return q[1] - q[0]
+
+    params = {"k": 1.0, "alpha": 0.5, "nu": 6.0, "delta": 0.0}
+    slope = np.log(iqr(1e4, 2.0, 45.0, form="generalised", **params)
+                   / iqr(1e3, 2.0, 45.0, form="generalised", **params)) / np.log(10)  # fmt: skip
+    assert slope == pytest.approx(-0.5, abs=0.02)
+    thesis = np.log(iqr(1e4, 3.2, 40.0) / iqr(1e3, 3.2, 40.0)) / np.log(10)
+    assert thesis == pytest.approx(-1.0, abs=0.05)
 
 
 def test_inversion_sampler_ks():
@@ -140,6 +266,24 @@ def test_inversion_sampler_ks():
     eps = sample_analytic(GAMMA, betas, 20000, 1.0, 1.0, seed=6)
     u = analytic_cdf(eps, betas, GAMMA, 1.0, 1.0)
     assert stats.kstest(u, "uniform").pvalue > 1e-3  # D_β(ε) is uniform iff ε ~ p_β
+
+
+def test_generalised_samplers():
+    """Inversion and table for the generalised form, one β per draw."""
+    params = GENERALISED[0]
+    betas = np.exp(np.random.default_rng(15).uniform(-3, 6, 20000))
+    eps = sample_analytic(GAMMA, betas, 20000, 2.0, 45.0, seed=16, form="generalised", **params)
+    u = analytic_cdf(eps, betas, GAMMA, 2.0, 45.0, form="generalised", **params)
+    assert stats.kstest(u, "uniform").pvalue > 1e-3
+    table = build_table(GAMMA, 2.0, 45.0, form="generalised", n_check=20000, **params)
+    assert table.max_cdf_error < 1e-4
+    tab = sample_analytic(GAMMA, betas, 20000, 2.0, 45.0, seed=16, form="generalised",
+                          method="table", table=table, **params)  # fmt: skip
+    assert np.max(np.abs(analytic_cdf(tab, betas, GAMMA, 2.0, 45.0, form="generalised",
+                                      **params) - u)) < 1e-4  # fmt: skip
+    with pytest.raises(ValueError, match="another"):
+        sample_analytic(GAMMA, 1.0, 5, 2.0, 45.0, seed=0, form="generalised", method="table",
+                        table=table, **(params | {"nu": 1.0}))  # fmt: skip
 
 
 def test_table_cdf_error_and_agreement():
@@ -166,3 +310,14 @@ def test_bad_parameters(kwargs, match):
     args = {"gamma": GAMMA, "a": 1.0, "b": 1.0} | kwargs
     with pytest.raises(ValueError, match=match):
         analytic_pdf(1.0, 1.0, args["gamma"], args["a"], args["b"])
+
+
+@pytest.mark.parametrize(
+    ("kwargs", "match"),
+    [({"form": "other"}, "form must"), ({"form": "generalised"}, "needs the parameters"),
+     ({"k": 1.0}, "unknown"), ({"form": "generalised", **GENERALISED[0], "nu": -1.0}, "nu must"),
+     ({"form": "generalised", **GENERALISED[0], "delta": float("inf")}, "delta must")],
+)  # fmt: skip
+def test_bad_form_parameters(kwargs, match):
+    with pytest.raises(ValueError, match=match):
+        analytic_pdf(1.0, 1.0, GAMMA, 1.0, 1.0, **kwargs)

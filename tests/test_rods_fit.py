@@ -53,3 +53,37 @@ def test_wrong_parameters_are_rejected(synthetic):
     _, quantiles = synthetic
     ks = ks_distance(GAMMA, BETAS, quantiles, QUANTILE_LEVELS, (3 * A, B / 3))
     assert ks.max() > 0.05
+
+
+GENERALISED = {"a": 2.0, "b": 45.0, "k": 1.0, "alpha": 0.5, "nu": 6.0, "delta": 0.03}
+G_BETAS = np.array([0.1, 1.0, 10.0, 100.0])
+
+
+@pytest.fixture(scope="module")
+def synthetic_generalised():
+    a, b = GENERALISED["a"], GENERALISED["b"]
+    extra = {k: v for k, v in GENERALISED.items() if k not in ("a", "b")}
+    samples = [sample_analytic(GAMMA, beta, N, a, b, seed=30 + i, form="generalised", **extra)
+               for i, beta in enumerate(G_BETAS)]  # fmt: skip
+    return np.array([np.quantile(s, QUANTILE_LEVELS, method="inverted_cdf") for s in samples])
+
+
+def test_generalised_fit_recovers_its_own_law(synthetic_generalised):
+    """Six parameters from 4 × 2·10⁴ draws of the form itself: the fit is at least as likely
+    as the truth, and parameters within 4 standard errors of it."""
+    from restitution.rods.fit import _counts, log_likelihood
+
+    quantiles = synthetic_generalised
+    res = fit_analytic(GAMMA, G_BETAS, quantiles, np.full(G_BETAS.size, N), QUANTILE_LEVELS,
+                       form="generalised")  # fmt: skip
+    assert res.converged and res.names == ("a", "b", "k", "alpha", "nu", "delta")
+    truth = np.array(list(GENERALISED.values()))
+    counts = _counts(QUANTILE_LEVELS, np.full(G_BETAS.size, N))
+    at_truth = log_likelihood(truth, GAMMA, G_BETAS, quantiles, counts, "generalised")
+    assert res.log_likelihood >= at_truth - 1e-3
+    # Twice the log-likelihood gain over the truth is ~χ²(6): 99.9 % below 22.5.
+    assert 2 * (res.log_likelihood - at_truth) < 22.5
+    assert np.all(np.isfinite(res.stderr)) and np.all(res.stderr > 0)
+    assert np.all(np.abs(res.values - truth) < 4 * res.stderr)
+    ks = ks_distance(GAMMA, G_BETAS, quantiles, QUANTILE_LEVELS, res.values, "generalised")
+    assert ks.max() < 1.63 / np.sqrt(N) + 1e-3

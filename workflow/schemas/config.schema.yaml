@@ -132,8 +132,23 @@ properties:
     type: object
     description: "Ch. 3: the one-dimensional granular gas of vibrating rods on a ring."
     additionalProperties: false
-    required: [gamma, n_modes, exact_resolution, runs, n_modes_sweep, ensemble, benchmark_sizes]
+    required: [gamma, n_modes, exact_resolution, pbeta_form, pbeta_ks_threshold, runs,
+               n_modes_sweep, ensemble, benchmark_sizes]
     properties:
+      pbeta_form:
+        type: string
+        enum: [thesis, generalised]
+        description: >-
+          Form of the analytic p_beta(epsilon) the approximate rule draws from (its
+          parameters come from the ch. 2 fit). thesis: eq. (2.68); generalised: fits the
+          Monte-Carlo to KS < 0.01 at every beta (README).
+      pbeta_ks_threshold:
+        type: number
+        exclusiveMinimum: 0
+        maximum: 1
+        description: >-
+          KS distance to the Monte-Carlo above which a collision's beta counts as poorly
+          fit (recorded per approximate run).
       gamma:
         type: string
         pattern: "^[0-9]+(/[0-9]+)?$"

@@ -2,6 +2,7 @@
 
 from restitution.gas import simulate
 from restitution.io import read_dataset, write_dataset
+from restitution.rods.fit import pbeta_spec
 from restitution.seeds import job_seed_sequence
 from restitution.workflow_support import setup_script
 
@@ -14,9 +15,9 @@ common = dict(t_max=float(dsf["t_max"]), seed=seed, initial="equilibrium",
               density_modes=dsf["density_modes"], sample_interval=float(dsf["sample_interval"]),
               n_modes=gas["n_modes"], n_log_times=50, n_linear_times=200)  # fmt: skip
 if name == "vibrating":
-    a, b = (float(x) for x in read_dataset(snakemake.input[0]).value.sel(form="thesis").values)  # noqa: F821
-    ds = simulate(dsf["n_particles"], rule="approximate", gamma=gas["gamma"],
-                  pbeta={"form": "thesis", "a": a, "b": b}, **common)  # fmt: skip
+    pbeta = pbeta_spec(read_dataset(snakemake.input[0]), gas["pbeta_form"])  # noqa: F821
+    ds = simulate(dsf["n_particles"], rule="approximate", gamma=gas["gamma"], pbeta=pbeta,
+                  **common)  # fmt: skip
 else:  # the ideal gas: elastic, equal masses
     ds = simulate(dsf["n_particles"], rule="constant", epsilon=1.0, gamma="1", **common)
 log.info("%s: %s, %d collisions, %.3g s", name, ds.attrs["status"], ds.attrs["n_collisions"],

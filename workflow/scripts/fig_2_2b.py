@@ -9,11 +9,12 @@ from matplotlib.colors import LogNorm  # noqa: E402
 
 from restitution.io import read_dataset, save_figure  # noqa: E402
 from restitution.rods.analytic import analytic_pdf  # noqa: E402
+from restitution.rods.fit import fitted_parameters  # noqa: E402
 
 fit = read_dataset(snakemake.input.fit)  # noqa: F821
 mc = read_dataset(snakemake.input.mc)  # noqa: F821
 gamma = fit.attrs["gamma"]
-a, b = fit.value.sel(form="thesis").values
+a, b = fitted_parameters(fit, "thesis")
 edges = mc.epsilon_edges.values
 eps = np.linspace(edges[0], edges[-1], 2000)
 betas = np.concatenate([[0.0], mc.beta.values])

@@ -1,4 +1,4 @@
-"""Cost against accuracy of the samplers of epsilon (inversion, table, exact solver)."""
+"""Cost against accuracy of the samplers of epsilon (inversion and table per form, exact)."""
 
 import matplotlib
 
@@ -28,7 +28,11 @@ ax2.set_ylabel("KS distance")
 ax2.legend(fontsize=8, frameon=False)
 fig.suptitle(
     rf"$\gamma={ds.attrs['gamma']}$, {ds.attrs['samples_per_beta']} draws per $\beta$; "
-    f"table CDF error {float(ds.table_max_cdf_error):.1e}",
+    "table CDF error "
+    + ", ".join(
+        f"{f} {float(e):.1e}"
+        for f, e in zip(ds.form.values, ds.table_max_cdf_error.values, strict=True)
+    ),
     fontsize=10,
 )
 save_figure(fig, snakemake.output[0])  # noqa: F821

@@ -7,7 +7,8 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from restitution.io import read_dataset, save_figure  # noqa: E402
-from restitution.rods.analytic import analytic_pdf  # noqa: E402
+from restitution.rods.analytic import FORMS, analytic_pdf, keywords  # noqa: E402
+from restitution.rods.fit import fitted_parameters  # noqa: E402
 from restitution.rods.ratios import parse_gamma  # noqa: E402
 
 fit = read_dataset(snakemake.input.fit)  # noqa: F821
@@ -22,16 +23,18 @@ for i in picks:
     beta = float(mc.beta[i])
     line = ax.step(mc.epsilon, mc.pdf[i], where="mid", lw=0.8, label=rf"MC $\beta={beta:.3g}$")
     for form in forms:
-        a, b = fit.value.sel(form=form).values
-        ax.plot(eps, analytic_pdf(eps, beta, gamma, a, b, form=form), color=line[0].get_color(),
-                lw=1.4, ls="-" if form == "thesis" else "--")  # fmt: skip
+        a, b, extra = keywords(form, fitted_parameters(fit, form))
+        style = "-" if form == "thesis" else "--"
+        ax.plot(eps, analytic_pdf(eps, beta, gamma, a, b, form=form, **extra),
+                color=line[0].get_color(), lw=1.4, ls=style)  # fmt: skip
 ax.set_xlim(float(mc.epsilon_edges[0]), min(float(mc.epsilon_edges[-1]),
                                              1.1 * float(mc.max_epsilon.max())))  # fmt: skip
 ax.set_yscale("log")
 ax.set_ylim(1e-3, 2 * float(mc.pdf.max()))
 ax.set_xlabel(r"$\epsilon$")
 ax.set_ylabel(r"$p_\beta(\epsilon)$")
-ax.set_title("histograms (steps) and fitted analytic form (lines)", fontsize=10)
+ax.set_title("histograms (steps), fitted forms (solid: thesis, dashed: generalised)",
+             fontsize=10)  # fmt: skip
 ax.legend(fontsize=7, frameon=False)
 beta = fit.beta.values
 for ax, var, mcvar, label in (
@@ -56,10 +59,14 @@ ax.set_yscale("log")
 ax.set_xlabel(r"$\beta$")
 ax.set_ylabel("KS distance to the Monte-Carlo sample")
 ax.legend(fontsize=8, frameon=False)
-values = ", ".join(
-    f"{f}: a={fit.value.sel(form=f)[0]:.4g}±{fit.stderr.sel(form=f)[0]:.2g}, "
-    f"b={fit.value.sel(form=f)[1]:.4g}±{fit.stderr.sel(form=f)[1]:.2g}"
+values = "\n".join(
+    f"{f}: "
+    + ", ".join(
+        f"{n}={float(fit.value.sel(form=f, parameter=n)):.4g}"
+        f"±{float(fit.stderr.sel(form=f, parameter=n)):.2g}"
+        for n in FORMS[f]
+    )
     for f in forms
 )
-fig.suptitle(rf"$\gamma={gamma}$: {values}", fontsize=10)
+fig.suptitle(rf"$\gamma={gamma}$" + "\n" + values, fontsize=9)
 save_figure(fig, snakemake.output[0])  # noqa: F821

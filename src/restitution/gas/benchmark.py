@@ -9,6 +9,7 @@ import numpy as np
 import xarray as xr
 
 from ..io import read_dataset
+from ..rods.fit import pbeta_spec
 from ..rods.ratios import parse_gamma
 from . import simulation
 from .queue import tree_arrays
@@ -26,8 +27,7 @@ def fitted_pbeta(path):
     """The thesis form's (a, b) from a ``pbeta_fit`` output, or ``DEFAULT_PBETA``."""
     if not Path(path).exists():
         return dict(DEFAULT_PBETA)
-    a, b = read_dataset(path).value.sel(form="thesis").values
-    return {"form": "thesis", "a": float(a), "b": float(b)}
+    return pbeta_spec(read_dataset(path), "thesis")
 
 
 def _state(n, seed, gamma):

@@ -40,10 +40,10 @@ def approximate_rule(e_tr, t_short, t_long, approx):
     mean_t = 0.5 * (t_short + t_long)
     beta = e_tr / mean_t if mean_t > 0.0 else np.inf
     (log_beta0, inv_dlog_beta, n_beta, seg_end, seg_inv_du, seg_cells, seg_first, values,
-     a, b, xi, c, gamma) = approx  # fmt: skip
+     form, theta, xi, c, gamma) = approx  # fmt: skip
     eps, used = table_draw(np.random.random(), beta, log_beta0, inv_dlog_beta, n_beta,
-                           seg_end, seg_inv_du, seg_cells, seg_first, values, a, b, xi, c,
-                           gamma)  # fmt: skip
+                           seg_end, seg_inv_du, seg_cells, seg_first, values, form, theta, xi,
+                           c, gamma)  # fmt: skip
     return eps, beta, used
 
 

@@ -74,8 +74,8 @@ def _density_modes(state, t, length, out):
 
 
 @functools.lru_cache(maxsize=8)
-def _table(gamma, a, b, form):
-    return build_table(gamma, a, b, form=form)
+def _table(gamma, a, b, form, params):
+    return build_table(gamma, a, b, form=form, **dict(params))
 
 
 def _approx_tuple(table):
@@ -83,13 +83,13 @@ def _approx_tuple(table):
     ends, inv_du, cells, first = table.segments
     return (float(lb[0]), float(1.0 / (lb[1] - lb[0])), int(lb.size), ends.astype(float),
             inv_du.astype(float), cells.astype(np.int64), first.astype(np.int64), table.values,
-            table.a, table.b, *(float(c) for c in table.constants))  # fmt: skip
+            *table.kernel_args)  # fmt: skip
 
 
 def _dummy_approx():
     z = np.zeros(2)
     zi = np.zeros(2, dtype=np.int64)
-    return (0.0, 1.0, 2, z, z, zi, zi, np.zeros((2, 2)), 1.0, 1.0, 0.5, 0.5, 0.5)
+    return (0.0, 1.0, 2, z, z, zi, zi, np.zeros((2, 2)), 0, np.ones(2), 0.5, 0.5, 0.5)
 
 
 def _exact_tuple(ratio, resolution):
@@ -205,8 +205,11 @@ def simulate(n_particles, *, rule, t_max, seed, gamma="4/5", n_modes=DEFAULT_N_M
     if rule == "approximate":
         if not pbeta or not {"a", "b"} <= set(pbeta):
             raise ValueError("the approximate rule needs pbeta={'form': ..., 'a': ..., 'b': ...}")
+        extra = tuple(
+            sorted((k, float(v)) for k, v in pbeta.items() if k not in ("form", "a", "b"))
+        )
         table = _table(str(ratio), float(pbeta["a"]), float(pbeta["b"]),
-                       pbeta.get("form", "thesis"))  # fmt: skip
+                       pbeta.get("form", "thesis"), extra)  # fmt: skip
         approx = _approx_tuple(table)
     else:
         table, approx = None, _dummy_approx()

@@ -1,5 +1,7 @@
 """Two-rod collisions (thesis ch. 2): the memory equation and p_β(ε)."""
 
+from .analytic import FORMS, analytic_cdf, analytic_pdf
+from .fit import fit_analytic
 from .memory_equation import (
     collision_trajectory,
     default_resolution,
@@ -8,13 +10,20 @@ from .memory_equation import (
     solve_from_noise,
 )
 from .ratios import LengthRatio, parse_gamma
+from .sampling import build_table, sample_analytic
 
 __all__ = [
+    "FORMS",
     "LengthRatio",
+    "analytic_cdf",
+    "analytic_pdf",
+    "build_table",
     "collision_trajectory",
     "default_resolution",
+    "fit_analytic",
     "grid_spec",
     "parse_gamma",
+    "sample_analytic",
     "sample_exact",
     "solve_from_noise",
 ]

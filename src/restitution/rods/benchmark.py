@@ -19,6 +19,7 @@ import time
 import numpy as np
 import xarray as xr
 
+from .analytic import keywords
 from .memory_equation import _draw_noise, grid_spec, sample_exact, solve_from_noise
 from .ratios import parse_gamma
 
@@ -166,72 +167,82 @@ def _ks_to_quantiles(samples, quantiles, levels):
     return float(max(np.max(np.abs(upper - levels)), np.max(np.abs(lower - below))))
 
 
-def benchmark_samplers(mc, fit, *, samples, seed, form="thesis", log=None):
-    """Cost and accuracy of the three ways to draw ε: inversion, table, the exact solver.
+def benchmark_samplers(mc, fit, *, samples, seed, forms=None, log=None):
+    """Cost and accuracy of the ways to draw ε: inversion and table per form, the exact solver.
 
     Accuracy is the KS distance of each method's draws at every β of the
     Monte-Carlo file to that file's sample (through its stored quantiles);
     cost is draws per second on one thread, with one β per draw drawn from the
     file's β grid for the analytic methods (as in the gas) and one β at a time
-    for the exact solver.
+    for the exact solver. ``forms``: the fit's forms to benchmark (default all).
+    Samplers are named ``"<form> invert"``, ``"<form> table"`` and ``"exact"``.
     """
+    from .fit import fitted_parameters
     from .sampling import build_table, sample_analytic
 
     gamma = mc.attrs["gamma"]
-    a, b = fit.value.sel(form=form).values
+    forms = list(fit.form.values) if forms is None else list(forms)
     betas = mc.beta.values
     quantiles, levels = mc["epsilon_quantile"].values, mc.probability.values
     rng = np.random.default_rng(seed)
-    t0 = time.perf_counter()
-    table = build_table(gamma, a, b, form=form)
-    build_seconds = time.perf_counter() - t0
-    methods = ("invert", "table", "exact")
-    ks = np.empty((len(methods), betas.size))
+    children = [int(c) for c in rng.integers(2**31, size=betas.size)]
+    n_rate = max(samples * betas.size, 200_000)
+    mixed = betas[rng.integers(0, betas.size, n_rate)]
+    names, ks, rates, table_error, build_seconds = [], [], [], [], []
+    for form in forms:
+        a, b, extra = keywords(form, fitted_parameters(fit, form))
+        t0 = time.perf_counter()
+        table = build_table(gamma, a, b, form=form, **extra)
+        build_seconds.append(time.perf_counter() - t0)
+        table_error.append(table.max_cdf_error)
+        for method in ("invert", "table"):
+            kwargs = {"method": method, "table": table} if method == "table" else {}
+            names.append(f"{form} {method}")
+            draws = [sample_analytic(gamma, beta, samples, a, b, seed=child, form=form,
+                                     **kwargs, **extra)
+                     for beta, child in zip(betas, children, strict=True)]  # fmt: skip
+            ks.append([_ks_to_quantiles(d, q, levels)
+                       for d, q in zip(draws, quantiles, strict=True)])  # fmt: skip
+            sample_analytic(gamma, mixed[:10], 10, a, b, seed=0, form=form, **kwargs, **extra)
+            n = n_rate if method == "table" else min(n_rate, 50_000)
+            t1 = time.perf_counter()
+            sample_analytic(gamma, mixed[:n], n, a, b, seed=1, form=form, **kwargs, **extra)
+            rates.append(n / (time.perf_counter() - t1))
     exact_seconds = 0.0
-    for i, beta in enumerate(betas):
-        child = int(rng.integers(2**31))
-        ks[0, i] = _ks_to_quantiles(sample_analytic(gamma, beta, samples, a, b, seed=child,
-                                                    form=form), quantiles[i], levels)  # fmt: skip
-        ks[1, i] = _ks_to_quantiles(sample_analytic(gamma, beta, samples, a, b, seed=child,
-                                                    form=form, method="table", table=table),
-                                    quantiles[i], levels)  # fmt: skip
+    exact_ks = []
+    for i, (beta, child) in enumerate(zip(betas, children, strict=True)):
         sample_exact(gamma, beta, 4, seed=child, threads=1)  # warm
         t1 = time.perf_counter()
         eps = sample_exact(gamma, beta, samples, seed=child, threads=1)
         exact_seconds += time.perf_counter() - t1
-        ks[2, i] = _ks_to_quantiles(eps, quantiles[i], levels)
-    n_rate = max(samples * betas.size, 200_000)
-    mixed = betas[rng.integers(0, betas.size, n_rate)]
-    rates = np.empty(len(methods))
-    for m, method in enumerate(methods[:2]):
-        kwargs = {"method": method, "table": table} if method == "table" else {}
-        sample_analytic(gamma, mixed[:10], 10, a, b, seed=0, form=form, **kwargs)  # warm
-        n = n_rate if method == "table" else min(n_rate, 50_000)
-        t1 = time.perf_counter()
-        sample_analytic(gamma, mixed[:n], n, a, b, seed=1, form=form, **kwargs)
-        rates[m] = n / (time.perf_counter() - t1)
-    rates[2] = samples * betas.size / exact_seconds
+        exact_ks.append(_ks_to_quantiles(eps, quantiles[i], levels))
+    names.append("exact")
+    ks.append(exact_ks)
+    rates.append(samples * betas.size / exact_seconds)
+    rates = np.array(rates)
     if log is not None:
-        log(f"draws/s: invert {rates[0]:.3g}, table {rates[1]:.3g}, exact {rates[2]:.3g}; "
-            f"table CDF error {table.max_cdf_error:.2g}")  # fmt: skip
+        log("draws/s: " + ", ".join(f"{n} {r:.3g}" for n, r in zip(names, rates, strict=True))
+            + "; table CDF errors " + ", ".join(f"{e:.2g}" for e in table_error))  # fmt: skip
     one = {"units": "1"}
+    speedups = {
+        f"speedup_{n.replace(' ', '_')}_over_exact": float(r / rates[-1])
+        for n, r in zip(names[:-1], rates[:-1], strict=True)
+    }
     return xr.Dataset(
         {
-            "ks_distance": (("sampler", "beta"), ks, one | {
+            "ks_distance": (("sampler", "beta"), np.array(ks), one | {
                 "long_name": "KS distance of the method's draws to the Monte-Carlo sample"}),
             "draws_per_second": (("sampler",), rates, {"units": "1/s", "long_name":
                 "draws of epsilon per second on one thread"}),
-            "table_max_cdf_error": ((), table.max_cdf_error, one | {
+            "table_max_cdf_error": (("form",), np.array(table_error), one | {
                 "long_name": "max |D(eps_table(u)) - u| of the quantile table"}),
-            "table_build_seconds": ((), build_seconds, {"units": "s", "long_name":
-                "time to build the quantile table"}),
+            "table_build_seconds": (("form",), np.array(build_seconds), {"units": "s",
+                "long_name": "time to build the quantile table"}),
         },
         coords={
-            "sampler": ("sampler", list(methods), one | {"long_name": "sampling method"}),
+            "sampler": ("sampler", names, one | {"long_name": "sampling method"}),
+            "form": ("form", forms, one | {"long_name": "form of h(z, y)"}),
             "beta": ("beta", betas, one | {"long_name": "beta = E_tr / T_B"}),
         },
-        attrs={"gamma": gamma, "form": form, "a": float(a), "b": float(b),
-               "samples_per_beta": int(samples),
-               "speedup_table_over_exact": float(rates[1] / rates[2]),
-               "speedup_invert_over_exact": float(rates[0] / rates[2])},
+        attrs={"gamma": gamma, "samples_per_beta": int(samples)} | speedups,
     )  # fmt: skip

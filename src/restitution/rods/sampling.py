@@ -21,20 +21,20 @@ import numbers
 import numba
 import numpy as np
 
-from .analytic import cdf_and_pdf, form_constants
+from .analytic import cdf_and_pdf, prepare
 
 __all__ = ["QuantileTable", "build_table", "invert_cdf", "sample_analytic"]
 
 
 @numba.njit(cache=True, nogil=True)
-def invert_cdf(u, beta, a, b, xi, c, gamma):
+def invert_cdf(u, beta, form, theta, xi, c, gamma):
     """ε with D_β(ε) = u (eq. 3.11), 0 ≤ u < 1; γ for β = ∞."""
     if math.isinf(beta):
         return gamma
     lo, hi = xi, 1.0 / xi
     x = 0.5 * (lo + hi)
     for _ in range(200):
-        d, p = cdf_and_pdf(x, beta, a, b, xi, c)
+        d, p = cdf_and_pdf(x, beta, form, theta, xi, c)
         f = d - u
         if f > 0.0:
             hi = x
@@ -55,31 +55,31 @@ def invert_cdf(u, beta, a, b, xi, c, gamma):
 
 
 @numba.njit(cache=True, nogil=True)
-def _invert_many(u, beta, a, b, xi, c, gamma, out):
+def _invert_many(u, beta, form, theta, xi, c, gamma, out):
     for i in range(u.shape[0]):
-        out[i] = invert_cdf(u[i], beta[i], a, b, xi, c, gamma)
+        out[i] = invert_cdf(u[i], beta[i], form, theta, xi, c, gamma)
 
 
 @numba.njit(cache=True, nogil=True)
-def _fill_table(log_beta, u_nodes, a, b, xi, c, gamma, values):
+def _fill_table(log_beta, u_nodes, form, theta, xi, c, gamma, values):
     """Quantiles ε(u; β) at every node (u = 1 is the upper bound 1/ξ)."""
     for i in range(log_beta.shape[0]):
         beta = math.exp(log_beta[i])
         for j in range(u_nodes.shape[0]):
-            values[i, j] = invert_cdf(min(u_nodes[j], 1.0 - 1e-16), beta, a, b, xi, c, gamma)
+            values[i, j] = invert_cdf(min(u_nodes[j], 1.0 - 1e-16), beta, form, theta, xi, c, gamma)
 
 
 @numba.njit(cache=True, nogil=True, inline="always")
 def table_draw(u, beta, log_beta0, inv_dlog_beta, n_beta, seg_end, seg_inv_du, seg_cells,
-               seg_first, values, a, b, xi, c, gamma):  # fmt: skip
+               seg_first, values, form, theta, xi, c, gamma):  # fmt: skip
     """One ε from the table; inversion outside its β range. Returns (ε, used_table)."""
     if math.isinf(beta):
         return gamma, True
     if not beta > 0.0:
-        return invert_cdf(u, beta, a, b, xi, c, gamma), False
+        return invert_cdf(u, beta, form, theta, xi, c, gamma), False
     s = (math.log(beta) - log_beta0) * inv_dlog_beta
     if s < 0.0 or s > n_beta - 1:
-        return invert_cdf(u, beta, a, b, xi, c, gamma), False
+        return invert_cdf(u, beta, form, theta, xi, c, gamma), False
     i = min(int(s), n_beta - 2)
     w = s - i
     # The u grid is uniform within segments, finer towards u = 0 and 1.
@@ -98,12 +98,12 @@ def table_draw(u, beta, log_beta0, inv_dlog_beta, n_beta, seg_end, seg_inv_du, s
 
 @numba.njit(cache=True, nogil=True)
 def _table_many(u, beta, log_beta0, inv_dlog_beta, n_beta, seg_end, seg_inv_du, seg_cells,
-                seg_first, values, a, b, xi, c, gamma, out):  # fmt: skip
+                seg_first, values, form, theta, xi, c, gamma, out):  # fmt: skip
     fallbacks = 0
     for k in range(u.shape[0]):
         out[k], used = table_draw(u[k], beta[k], log_beta0, inv_dlog_beta, n_beta, seg_end,
-                                  seg_inv_du, seg_cells, seg_first, values, a, b, xi, c,
-                                  gamma)  # fmt: skip
+                                  seg_inv_du, seg_cells, seg_first, values, form, theta, xi,
+                                  c, gamma)  # fmt: skip
         fallbacks += not used
     return fallbacks
 
@@ -127,9 +127,11 @@ class QuantileTable:
         max |D_β(ε̂(u)) − u| over the check points used when built.
     """
 
-    def __init__(self, gamma, a, b, form, log_beta, segments, values, max_cdf_error=np.nan):
+    def __init__(self, gamma, a, b, form, log_beta, segments, values, max_cdf_error=np.nan,
+                 params=None):  # fmt: skip
         self.gamma, self.a, self.b, self.form = gamma, float(a), float(b), form
-        self.constants = form_constants(gamma, a, b, form=form)
+        self.params = {k: float(v) for k, v in (params or {}).items()}
+        self.kernel_args = prepare(gamma, a, b, form, self.params)
         self.log_beta = np.asarray(log_beta, dtype=float)
         self.segments = tuple(np.asarray(x) for x in segments)
         self.values = np.ascontiguousarray(values, dtype=float)
@@ -146,7 +148,7 @@ class QuantileTable:
         out = np.empty(u.size)
         lb = self.log_beta
         fallbacks = _table_many(u, beta, lb[0], 1.0 / (lb[1] - lb[0]), lb.size, *self.segments,
-                                self.values, self.a, self.b, *self.constants, out)  # fmt: skip
+                                self.values, *self.kernel_args, out)  # fmt: skip
         return out, int(fallbacks)
 
     def cdf_error(self, n_check, *, seed=0):
@@ -158,7 +160,17 @@ class QuantileTable:
         u = rng.random(n_check)
         eps, _ = self.draw(u, beta)
         return float(np.max(np.abs(analytic_cdf(eps, beta, self.gamma, self.a, self.b,
-                                                form=self.form) - u)))  # fmt: skip
+                                                form=self.form, **self.params) - u)))  # fmt: skip
+
+    def matches(self, gamma, a, b, form, params):
+        """Whether the table was built for these (γ, form, parameters)."""
+        return (self.gamma, self.a, self.b, self.form, self.params) == (
+            gamma,
+            float(a),
+            float(b),
+            form,
+            {k: float(v) for k, v in params.items()},
+        )
 
 
 #: Segments of the u grid: (end, spacing). Spacing ≤ 2.5e-5 at both ends, where
@@ -187,21 +199,25 @@ def _u_grid(segments):
 
 
 def build_table(gamma, a, b, *, form="thesis", beta_min=1e-3, beta_max=1e4, n_beta=561,
-                u_segments=U_SEGMENTS, n_check=100_000):  # fmt: skip
-    """Tabulate ε(u; β) (see :class:`QuantileTable`) and measure its CDF error."""
-    xi, c, g = form_constants(gamma, a, b, form=form)
+                u_segments=U_SEGMENTS, n_check=100_000, **params):  # fmt: skip
+    """Tabulate ε(u; β) (see :class:`QuantileTable`) and measure its CDF error.
+
+    ``form`` and ``**params`` as in :func:`restitution.rods.analytic_pdf`.
+    """
+    code, theta, xi, c, g = prepare(gamma, a, b, form, params)
     if not 0 < beta_min < beta_max:
         raise ValueError(f"need 0 < beta_min < beta_max (got {beta_min}, {beta_max})")
     log_beta = np.linspace(math.log(beta_min), math.log(beta_max), int(n_beta))
     u_nodes, segments = _u_grid(u_segments)
     values = np.empty((log_beta.size, u_nodes.size))
-    _fill_table(log_beta, u_nodes, a, b, xi, c, g, values)
-    table = QuantileTable(gamma, a, b, form, log_beta, segments, values)
+    _fill_table(log_beta, u_nodes, code, theta, xi, c, g, values)
+    table = QuantileTable(gamma, a, b, form, log_beta, segments, values, params=params)
     table.max_cdf_error = table.cdf_error(n_check) if n_check else np.nan
     return table
 
 
-def sample_analytic(gamma, beta, n, a, b, *, seed, form="thesis", method="invert", table=None):
+def sample_analytic(gamma, beta, n, a, b, *, seed, form="thesis", method="invert", table=None,
+                    **params):  # fmt: skip
     """Draw ε from the analytic p_β(ε) by inverse-transform sampling (eq. 3.11).
 
     Parameters
@@ -215,7 +231,9 @@ def sample_analytic(gamma, beta, n, a, b, *, seed, form="thesis", method="invert
     a, b : float
         Parameters of the form.
     seed : int or numpy.random.SeedSequence
-    form : {"thesis"}
+    form : {"thesis", "generalised"}
+        The form of h(z, y); ``**params`` are its further parameters, as in
+        :func:`restitution.rods.analytic_pdf`.
     method : {"invert", "table"}
         Numerical inversion per draw, or a :class:`QuantileTable` (``table``,
         built with :func:`build_table` if not given).
@@ -224,7 +242,7 @@ def sample_analytic(gamma, beta, n, a, b, *, seed, form="thesis", method="invert
     -------
     numpy.ndarray, shape (n,)
     """
-    xi, c, g = form_constants(gamma, a, b, form=form)
+    code, theta, xi, c, g = prepare(gamma, a, b, form, params)
     if not isinstance(n, numbers.Integral) or isinstance(n, bool) or n < 1:
         raise ValueError(f"n must be an integer >= 1 (got {n!r})")
     beta = np.asarray(beta, dtype=float)
@@ -234,12 +252,12 @@ def sample_analytic(gamma, beta, n, a, b, *, seed, form="thesis", method="invert
     u = np.random.default_rng(seed).random(n)
     if method == "invert":
         out = np.empty(n)
-        _invert_many(u, beta, a, b, xi, c, g, out)
+        _invert_many(u, beta, code, theta, xi, c, g, out)
         return out
     if method == "table":
         if table is None:
-            table = build_table(gamma, a, b, form=form)
-        elif (table.gamma, table.a, table.b, table.form) != (gamma, a, b, form):
-            raise ValueError("the table was built for other (gamma, a, b, form)")
+            table = build_table(gamma, a, b, form=form, **params)
+        elif not table.matches(gamma, a, b, form, params):
+            raise ValueError("the table was built for another gamma, form or parameters")
         return table.draw(u, beta)[0]
     raise ValueError(f"method must be 'invert' or 'table' (got {method!r})")
