@@ -8,7 +8,9 @@ pbeta:
   gammas: ["4/5", "1/2", "1"]
   beta: {min: 0.1, max: 100.0, count: 16}   # log-spaced
   samples_per_beta: 100000
-  resolution: null                          # default_resolution(gamma, beta)
+  # Points per unit tau. 3200 keeps the bias of <eps> at ~1e-4 (README), below the
+  # statistical error of 10^5 samples at beta >= 10, where the fits are most sensitive.
+  resolution: 3200
   bins: 140
   stability_grid: 25                         # (a, b) map of the analytic form
   trajectory: {gamma: "1/2", beta: 10.0, resolution: 2000}

@@ -110,8 +110,7 @@ def benchmark_event_loop(sizes, *, pbeta, gamma="4/5", seed=0, min_seconds=0.5, 
     the median of ``repeats`` timings is kept. The approximate rule's table
     draw (sampling) is included in the cost.
     """
-    table = simulation._table(str(parse_gamma(gamma)), float(pbeta["a"]), float(pbeta["b"]),
-                              pbeta.get("form", "thesis"))  # fmt: skip
+    table = simulation.pbeta_table(parse_gamma(gamma), pbeta)
     approx = simulation._approx_tuple(table)
     exact = simulation._dummy_exact()
     rule = RULES["approximate"]

@@ -12,6 +12,7 @@ import numba
 import numpy as np
 import xarray as xr
 
+from ..rods.analytic import N_THETA
 from ..rods.memory_equation import REFINEMENT_TOLERANCE, grid_spec
 from ..rods.ratios import parse_gamma
 from ..rods.refinement import _work_arrays, bridge_factors
@@ -78,6 +79,15 @@ def _table(gamma, a, b, form, params):
     return build_table(gamma, a, b, form=form, **dict(params))
 
 
+def pbeta_table(gamma, pbeta):
+    """The (cached) quantile table of a ``pbeta`` spec ``{"form": …, "a": …, "b": …, …}``."""
+    if not pbeta or not {"a", "b"} <= set(pbeta):
+        raise ValueError("the approximate rule needs pbeta={'form': ..., 'a': ..., 'b': ...}")
+    extra = tuple(sorted((k, float(v)) for k, v in pbeta.items() if k not in ("form", "a", "b")))
+    return _table(str(gamma), float(pbeta["a"]), float(pbeta["b"]), pbeta.get("form", "thesis"),
+                  extra)  # fmt: skip
+
+
 def _approx_tuple(table):
     lb = table.log_beta
     ends, inv_du, cells, first = table.segments
@@ -89,7 +99,8 @@ def _approx_tuple(table):
 def _dummy_approx():
     z = np.zeros(2)
     zi = np.zeros(2, dtype=np.int64)
-    return (0.0, 1.0, 2, z, z, zi, zi, np.zeros((2, 2)), 0, np.ones(2), 0.5, 0.5, 0.5)
+    # The same types as a real table's tuple, so that every rule shares one compiled loop.
+    return (0.0, 1.0, 2, z, z, zi, zi, np.zeros((2, 2)), 0, (1.0,) * N_THETA, 0.5, 0.5, 0.5)
 
 
 def _exact_tuple(ratio, resolution):
@@ -203,13 +214,7 @@ def simulate(n_particles, *, rule, t_max, seed, gamma="4/5", n_modes=DEFAULT_N_M
     if rule == "constant" and not epsilon > 0:
         raise ValueError(f"epsilon must be > 0 (got {epsilon!r})")
     if rule == "approximate":
-        if not pbeta or not {"a", "b"} <= set(pbeta):
-            raise ValueError("the approximate rule needs pbeta={'form': ..., 'a': ..., 'b': ...}")
-        extra = tuple(
-            sorted((k, float(v)) for k, v in pbeta.items() if k not in ("form", "a", "b"))
-        )
-        table = _table(str(ratio), float(pbeta["a"]), float(pbeta["b"]),
-                       pbeta.get("form", "thesis"), extra)  # fmt: skip
+        table = pbeta_table(ratio, pbeta)
         approx = _approx_tuple(table)
     else:
         table, approx = None, _dummy_approx()

@@ -64,6 +64,8 @@ FORMS = {
 }
 #: Further parameters that must be ≥ 0 (δ may take either sign).
 NONNEGATIVE = frozenset({"k", "alpha", "nu"})
+#: Length of the kernels' parameter tuple θ (the longest form's; shorter ones are padded).
+N_THETA = max(len(names) for names in FORMS.values())
 #: Kernel code of each form.
 FORM_CODES = {"thesis": 0, "generalised": 1}
 
@@ -197,7 +199,10 @@ def form_parameters(form, a, b, params=None):
 
 
 def prepare(gamma, a, b, form="thesis", params=None):
-    """Everything the kernels need: (form code, θ, ξ, c = (2 log γ)², γ)."""
+    """Everything the kernels need: (form code, θ, ξ, c = (2 log γ)², γ).
+
+    θ is the form's parameters padded with zeros to ``N_THETA`` floats.
+    """
     ratio = parse_gamma(gamma)
     theta = form_parameters(form, a, b, params)
     if ratio.p == ratio.s:
@@ -205,7 +210,10 @@ def prepare(gamma, a, b, form="thesis", params=None):
             "gamma = 1 has p_beta(eps) = delta(eps - 1) exactly (eq. 2.38); the analytic "
             "construction needs p < s"
         )
-    return FORM_CODES[form], theta, ratio.xi, (2.0 * math.log(ratio.gamma)) ** 2, ratio.gamma
+    # θ as a fixed-length tuple of floats: one kernel type for every form, and no
+    # reference counting in the kernels' hot loops (an array argument costs 3× there).
+    padded = tuple(float(x) for x in theta) + (0.0,) * (N_THETA - theta.size)
+    return FORM_CODES[form], padded, ratio.xi, (2.0 * math.log(ratio.gamma)) ** 2, ratio.gamma
 
 
 def _check_beta_array(beta):

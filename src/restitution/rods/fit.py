@@ -133,6 +133,9 @@ def _hessian(f, x, rel_step=1e-3):
 GENERALISED_START = (2.0, 45.0, 1.0, 0.5, 6.0, 0.0)
 #: Parameters fitted on a linear scale (the rest are positive and fitted in their log).
 _LINEAR = frozenset({"delta"})
+#: Parameters that may sit at their bound 0, and the value below which they do.
+_BOUNDED = frozenset({"k", "alpha", "nu"})
+_AT_BOUND = 1e-6
 
 
 def fit_analytic(gamma, betas, quantiles, n_samples, levels, *, form="thesis",
@@ -186,20 +189,38 @@ def fit_analytic(gamma, betas, quantiles, n_samples, levels, *, form="thesis",
         start = GENERALISED_START
     if len(start) != len(names):
         raise ValueError(f"start must have {len(names)} values {names} (got {len(start)})")
+    for name, value in zip(names, start, strict=True):
+        if name not in _LINEAR and not value > 0:
+            raise ValueError(f"start: {name} must be > 0, it is fitted in its log (got {value})")
     res = optimize.minimize(lambda th: negll(to_params(th)), to_theta(start),
                             method="Nelder-Mead",
                             options={"xatol": 1e-7, "fatol": 1e-7, "maxiter": 4000 * len(names),
                                      "adaptive": len(names) > 2})  # fmt: skip
     best = to_params(res.x)
-    hess = _hessian(negll, best)
+    # A non-negative parameter the optimum drives to its bound (e.g. ν → 0) is fixed
+    # there: its standard error is undefined (reported as 0, flagged in ``extras``),
+    # and the others' come from the Hessian over the free parameters alone.
+    at_bound = np.array([not linear[i] and names[i] in _BOUNDED and best[i] < _AT_BOUND
+                         for i in range(len(names))])  # fmt: skip
+    best = np.where(at_bound, 0.0, best)
+    free = np.flatnonzero(~at_bound)
+
+    def negll_free(x):
+        full = best.copy()
+        full[free] = x
+        return negll(full)
+
+    covariance = np.zeros((len(names), len(names)))
     try:
-        covariance = np.linalg.inv(hess)
+        covariance[np.ix_(free, free)] = np.linalg.inv(_hessian(negll_free, best[free]))
     except np.linalg.LinAlgError:
-        covariance = np.full((len(names), len(names)), np.nan)
+        covariance[np.ix_(free, free)] = np.nan
     return FitResult(
         form=form, names=names, values=best, covariance=covariance,
-        log_likelihood=-float(res.fun), converged=bool(res.success), message=str(res.message),
-        evaluations=int(res.nfev), extras={"start": tuple(start)},
+        log_likelihood=-float(negll(best)), converged=bool(res.success),
+        message=str(res.message), evaluations=int(res.nfev),
+        extras={"start": tuple(start),
+                "at_bound": tuple(names[i] for i in np.flatnonzero(at_bound))},
     )  # fmt: skip
 
 
@@ -346,6 +367,10 @@ def fit_dataset(mc, *, forms=("thesis",)):
                                one | {"long_name": "binned log-likelihood at the optimum"}),
             "n_parameters": (("form",), np.array([len(r[0].names) for r in rows]),
                              one | {"long_name": "number of fitted parameters"}),
+            "at_bound": (("form", "parameter"), np.array(
+                [[int(n in r[0].extras.get("at_bound", ())) for n in names] for r in rows],
+                dtype=np.int8), one | {"long_name": "parameter fixed at its bound 0 by the fit "
+                                                    "(1; its stderr is then 0)"}),
             "converged": (("form",), np.array([r[0].converged for r in rows], dtype=np.int8),
                           one | {"long_name": "optimizer converged (1) or not (0)"}),
             "ks_distance": (("form", "beta"), stack(1), one | {
