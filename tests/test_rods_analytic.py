@@ -44,7 +44,16 @@ def test_public_names():
         assert callable(getattr(rods, name)), name
 
 
-def test_generated_module_is_current():
+@pytest.fixture(scope="module")
+def derive():
+    """tools/derive_analytic.py as a module (its sympy derivation takes ~10 s: once)."""
+    spec = importlib.util.spec_from_file_location("derive", REPO / "tools/derive_analytic.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def test_generated_module_is_current(derive):
     """The committed kernels evaluate the expressions tools/derive_analytic.py derives.
 
     (Compared numerically: sympy's common-subexpression names depend on hash order.)
@@ -53,9 +62,6 @@ def test_generated_module_is_current():
 
     from restitution.rods import _analytic_generated as gen
 
-    spec = importlib.util.spec_from_file_location("derive", REPO / "tools/derive_analytic.py")
-    derive = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(derive)
     rng = np.random.default_rng(0)
     zs, ys = rng.uniform(0.05, 20, 30), rng.uniform(0, 30, 30)
     theta = {"thesis": np.array([1.3, 0.7]),
@@ -163,42 +169,39 @@ def test_generalised_positivity_can_fail():
     assert (p.min(axis=0) / p.max(axis=0)).min() < -0.1
 
 
-def test_tail_rounding_is_rounding():
+def test_tail_rounding_is_rounding(derive):
     """Where the generalised form's density comes out < 0 in double precision, it is > 0.
 
-    Evaluated at 50 digits from the sympy expressions of tools/derive_analytic.py.
+    Evaluated at 50 digits (mpmath) from the sympy expressions of tools/derive_analytic.py.
     """
+    import mpmath
     import sympy as sp
 
-    spec = importlib.util.spec_from_file_location("derive", REPO / "tools/derive_analytic.py")
-    derive = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(derive)
     a, b, params = 1.95589, 45.38088, {"k": 1.003, "alpha": 0.50541, "nu": 6.36101,
                                        "delta": 0.0348}  # fmt: skip
     eps, beta = 0.35098296875, 1000.0
     assert analytic_pdf(eps, beta, GAMMA, a, b, form="generalised", **params) < 0
-    values = dict(
-        zip(
-            derive.PARAMETERS["generalised"],
-            (sp.Float(v, 60) for v in (a, b, *params.values())),
-            strict=True,
-        )
-    )
-    values |= {derive.xi: sp.Rational(1, 8), derive.c: (2 * sp.log(sp.Rational(4, 5))) ** 2}
-    e, y = sp.Float(eps, 60), sp.Float(beta, 60) / 2
-    z = e**2
+    symbols = (derive.z, derive.y, *derive.PARAMETERS["generalised"], derive.xi, derive.c)
 
-    def ev(name, zz, yy):
-        return sp.N(
-            derive.exprs[f"generalised_{name}"].subs(values).subs({derive.z: zz, derive.y: yy}), 50
-        )
+    def kernel(name):
+        return sp.lambdify(symbols, derive.exprs[f"generalised_{name}"], "mpmath")
 
-    # ε = 0.351 < γ: z and 1/z both lie outside γ² … γ⁻² (the "outer" branch).
-    fz, fzz, fzy = (ev(f"{q}_outer", z, y) for q in ("ft_z", "ft_zz", "ft_zy"))
-    fzr = ev("ft_z_outer", 1 / z, z * y)
-    weight = sp.exp(y * ((1 - z) - ev("ft_outer", z, y)))
-    exact = weight * (e * y * ((1 + fz) * (1 + fzr) - fzy) + e * z * fzz)
+    with mpmath.workdps(50):
+        theta = [mpmath.mpf(v) for v in (a, b, *params.values())]
+        consts = (mpmath.mpf(1) / 8, (2 * mpmath.log(mpmath.mpf(4) / 5)) ** 2)
+        e, y = mpmath.mpf(eps), mpmath.mpf(beta) / 2
+        z = e**2
+
+        def ev(name, zz, yy):
+            return kernel(name)(zz, yy, *theta, *consts)
+
+        # ε = 0.351 < γ: z and 1/z both lie outside γ² … γ⁻² (the "outer" branch).
+        fz, fzz, fzy = (ev(f"{q}_outer", z, y) for q in ("ft_z", "ft_zz", "ft_zy"))
+        fzr = ev("ft_z_outer", 1 / z, z * y)
+        weight = mpmath.exp(y * ((1 - z) - ev("ft_outer", z, y)))
+        exact = weight * (e * y * ((1 + fz) * (1 + fzr) - fzy) + e * z * fzz)
     assert 0 < float(exact) < 1e-12
+    assert float(exact) == pytest.approx(4.47387628755557749e-14, rel=1e-9)
 
 
 @pytest.mark.parametrize(("a", "b", "form", "params"), CASES, ids=CASE_IDS)
