@@ -87,6 +87,28 @@ def test_every_result_has_provenance(smoke_run):
 
 
 @needs_smoke_config
+def test_fit_has_every_form_and_the_gas_records_its_coverage(smoke_run):
+    """fit_<p>-<s>.nc holds each form's parameters and per-beta KS; approximate gas runs
+    record how their collisions fall against it (fractions that add up to 1)."""
+    from restitution.rods.analytic import FORMS
+
+    workdir, completed = smoke_run
+    assert completed.returncode == 0, output_of(completed)
+    fit = read_dataset(workdir / "results" / "smoke" / "pbeta" / "fit_4-5.nc")
+    assert list(fit.form.values) == list(FORMS)
+    for form, names in FORMS.items():
+        values = fit.value.sel(form=form)
+        assert all(bool(values.sel(parameter=n).notnull()) for n in names), form
+        assert bool(fit.ks_distance.sel(form=form).notnull().all()), form
+    ds = read_dataset(workdir / "results" / "smoke" / "gas" / "approximate_small.nc")
+    parts = [ds.attrs[f"pbeta_fraction_{k}"] for k in
+             ("below_fit_range", "in_fit_range", "above_fit_range")]  # fmt: skip
+    assert sum(parts) == pytest.approx(1.0)
+    assert 0 <= ds.attrs["pbeta_fraction_poorly_fit"] <= ds.attrs["pbeta_fraction_in_fit_range"]
+    assert ds.attrs["pbeta_form"] == "thesis"
+
+
+@needs_smoke_config
 def test_figures_come_as_png_and_pdf(smoke_run):
     workdir, completed = smoke_run
     assert completed.returncode == 0, output_of(completed)
