@@ -67,15 +67,15 @@ def test_generated_module_is_current(derive):
     theta = {"thesis": np.array([1.3, 0.7]),
              "generalised": np.array([1.3, 0.7, 0.9, 0.45, 2.5, 0.05])}  # fmt: skip
     assert set(derive.PARAMETERS) == set(FORMS)
-    for name, expr in derive.exprs.items():
-        form = name.split("_")[0]
-        fresh = sp.lambdify((derive.z, derive.y, *derive.PARAMETERS[form], derive.xi, derive.c),
-                            expr)  # fmt: skip
+    for name, form, expressions in derive.kernels():
+        args = (derive.z, derive.y, *derive.PARAMETERS[form], derive.xi, derive.c)
+        fresh = [sp.lambdify(args, e) for e in expressions]
         kernel = getattr(gen, name)
         for z, y in zip(zs, ys, strict=True):
-            assert kernel(z, y, theta[form], XI, C) == pytest.approx(
-                fresh(z, y, *theta[form], XI, C), rel=1e-9, abs=1e-12
-            ), name
+            got = kernel(z, y, theta[form], XI, C)
+            got = got if isinstance(got, tuple) else (got,)
+            want = [f(z, y, *theta[form], XI, C) for f in fresh]
+            assert got == pytest.approx(want, rel=1e-9, abs=1e-12), name
 
 
 @pytest.mark.parametrize(("a", "b", "form", "params"), CASES, ids=CASE_IDS)

@@ -85,31 +85,11 @@ def f_tilde(z, y, form, theta, xi, c):
     inner = math.log(z) ** 2 <= c  # γ² ≤ z ≤ γ⁻²: the argument of v⁻¹ is ≥ 0
     if form == 0:
         if inner:
-            return (
-                gen.thesis_ft_inner(z, y, theta, xi, c),
-                gen.thesis_ft_z_inner(z, y, theta, xi, c),
-                gen.thesis_ft_zz_inner(z, y, theta, xi, c),
-                gen.thesis_ft_zy_inner(z, y, theta, xi, c),
-            )
-        return (
-            gen.thesis_ft_outer(z, y, theta, xi, c),
-            gen.thesis_ft_z_outer(z, y, theta, xi, c),
-            gen.thesis_ft_zz_outer(z, y, theta, xi, c),
-            gen.thesis_ft_zy_outer(z, y, theta, xi, c),
-        )
+            return gen.thesis_inner(z, y, theta, xi, c)
+        return gen.thesis_outer(z, y, theta, xi, c)
     if inner:
-        return (
-            gen.generalised_ft_inner(z, y, theta, xi, c),
-            gen.generalised_ft_z_inner(z, y, theta, xi, c),
-            gen.generalised_ft_zz_inner(z, y, theta, xi, c),
-            gen.generalised_ft_zy_inner(z, y, theta, xi, c),
-        )
-    return (
-        gen.generalised_ft_outer(z, y, theta, xi, c),
-        gen.generalised_ft_z_outer(z, y, theta, xi, c),
-        gen.generalised_ft_zz_outer(z, y, theta, xi, c),
-        gen.generalised_ft_zy_outer(z, y, theta, xi, c),
-    )
+        return gen.generalised_inner(z, y, theta, xi, c)
+    return gen.generalised_outer(z, y, theta, xi, c)
 
 
 @numba.njit(cache=True, nogil=True)
