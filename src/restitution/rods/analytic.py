@@ -54,6 +54,8 @@ __all__ = [
     "cdf_and_pdf",
     "f_tilde",
     "form_parameters",
+    "keywords",
+    "parameter_dict",
     "prepare",
 ]
 
