@@ -166,8 +166,9 @@ def simulate(n_particles, *, rule, t_max, seed, gamma="4/5", n_modes=DEFAULT_N_M
     epsilon : float, optional
         The constant rule's ε (default γ).
     pbeta : dict, optional
-        The approximate rule's form: ``{"form": "thesis", "a": ..., "b": ...}``
-        (from the fit, ``results/<run>/pbeta/fit_<p>-<s>.nc``).
+        The approximate rule's form and parameters, ``{"form": "thesis", "a": ...,
+        "b": ...}`` (further parameters by name for other forms; from the fit,
+        ``results/<run>/pbeta/fit_<p>-<s>.nc``, via ``rods.fit.pbeta_spec``).
     damping_time : float, optional
         Relaxation time τ of the bath temperatures (ch. 3.5.2); None: undamped.
     initial : {"cold", "equilibrium"}
