@@ -6,7 +6,7 @@ from scipy import stats
 
 from restitution.gas import simulate
 
-PBETA = {"form": "thesis", "a": 3.2223, "b": 40.267}  # the γ = 4/5 fit (README)
+PBETA = {"form": "thesis", "a": 3.215, "b": 40.42}  # the γ = 4/5 fit (README)
 
 
 @pytest.fixture(scope="module")
@@ -135,3 +135,31 @@ def test_particle_order_never_changes():
         x = ds.position.isel(snapshot_time=k).values
         gaps = np.mod(np.diff(np.append(x, x[0])), length)
         assert gaps.sum() == pytest.approx(length, rel=1e-9)
+
+
+def test_beta_of_collisions_is_exponential_and_coverage_adds_up(equilibrium_run):
+    """In equilibrium (T_B = T) β = E_tr/T_B of a colliding pair is exponential with mean 1,
+    so a fit over 0.1 ≤ β ≤ 100 misses 1 − e^(−0.1) = 9.5 % of the collisions below it.
+
+    ``fit_coverage`` is fed a stand-in fit file whose KS is 0.1 up to β = 1 and 0 above.
+    """
+    import xarray as xr
+
+    from restitution.rods.fit import fit_coverage
+
+    betas = np.geomspace(0.1, 100, 16)
+    fit = xr.Dataset({"ks_distance": (("form", "beta"), [np.where(betas <= 1, 0.1, 0.0)])},
+                     coords={"form": ["thesis"], "beta": betas})  # fmt: skip
+    ds = equilibrium_run
+    cov = fit_coverage(ds.beta_histogram.values, ds.log10_beta.values, fit, "thesis", 0.05)
+    below, inside, above = (cov[f"fraction_{k}"] for k in
+                            ("below_fit_range", "in_fit_range", "above_fit_range"))  # fmt: skip
+    assert below + inside + above == pytest.approx(1.0, abs=1e-12)
+    # The histogram's bins are 0.1 in log10 β and its edge sits at β = 0.1 exactly.
+    assert below == pytest.approx(1 - np.exp(-0.1), rel=0.05)
+    assert above < 1e-6
+    # Poorly fit: bins whose centre has an interpolated KS > 0.05. KS falls linearly in
+    # log β from 0.1 at β = 1 to 0 at 10^0.2, so the bin [1, 10^0.1] (centre 0.075) is in
+    # and [10^0.1, 10^0.2] (0.025) is out: 0.1 ≤ β ≤ 10^0.1.
+    expected = np.exp(-0.1) - np.exp(-(10**0.1))
+    assert cov["fraction_poorly_fit"] == pytest.approx(expected, rel=0.05)

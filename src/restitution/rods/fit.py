@@ -200,8 +200,7 @@ def fit_analytic(gamma, betas, quantiles, n_samples, levels, *, form="thesis",
     # A non-negative parameter the optimum drives to its bound (e.g. ν → 0) is fixed
     # there: its standard error is undefined (reported as 0, flagged in ``extras``),
     # and the others' come from the Hessian over the free parameters alone.
-    at_bound = np.array([not linear[i] and names[i] in _BOUNDED and best[i] < _AT_BOUND
-                         for i in range(len(names))])  # fmt: skip
+    at_bound = np.array([n in _BOUNDED and v < _AT_BOUND for n, v in zip(names, best, strict=True)])
     best = np.where(at_bound, 0.0, best)
     free = np.flatnonzero(~at_bound)
 
@@ -234,9 +233,7 @@ def fitted_parameters(fit, form):
 
 def pbeta_spec(fit, form):
     """The gas' ``pbeta`` argument, ``{"form": form, "a": …, "b": …, …}``, from a fit file."""
-    return {"form": form} | {
-        name: float(v) for name, v in zip(FORMS[form], fitted_parameters(fit, form), strict=True)
-    }
+    return {"form": form} | parameter_dict(form, fitted_parameters(fit, form))
 
 
 def fit_coverage(beta_histogram, log10_beta, fit, form, ks_threshold):
@@ -264,18 +261,16 @@ def fit_coverage(beta_histogram, log10_beta, fit, form, ks_threshold):
     lb = np.asarray(log10_beta, dtype=float)
     betas = np.log10(fit.beta.values)
     ks = np.interp(lb, betas, fit.ks_distance.sel(form=form).values)
-    total = counts.sum()
     inside = (lb >= betas[0]) & (lb <= betas[-1])
-    frac = (lambda m: float(counts[m].sum() / total)) if total > 0 else (lambda m: float("nan"))
-    weights = counts[inside]
+    with np.errstate(invalid="ignore", divide="ignore"):  # no finite-β collision: NaN
+        share = counts / counts.sum()
+        mean_ks = np.sum(counts[inside] * ks[inside]) / counts[inside].sum()
     return {
-        "fraction_below_fit_range": frac(lb < betas[0]),
-        "fraction_above_fit_range": frac(lb > betas[-1]),
-        "fraction_in_fit_range": frac(inside),
-        "fraction_poorly_fit": frac(inside & (ks > ks_threshold)),
-        "mean_ks_in_fit_range": float(np.sum(weights * ks[inside]) / weights.sum())
-        if weights.sum() > 0
-        else float("nan"),
+        "fraction_below_fit_range": float(share[lb < betas[0]].sum()),
+        "fraction_above_fit_range": float(share[lb > betas[-1]].sum()),
+        "fraction_in_fit_range": float(share[inside].sum()),
+        "fraction_poorly_fit": float(share[inside & (ks > ks_threshold)].sum()),
+        "mean_ks_in_fit_range": float(mean_ks),
         "ks_threshold": float(ks_threshold),
         "form": form,
     }
@@ -402,15 +397,15 @@ def fit_dataset(mc, *, forms=("thesis",)):
 
 
 def stability_dataset(gamma, a_fit, b_fit, *, a_grid, b_grid, eps_grid, beta_grid, z_grid,
-                      y_grid, generalised=None):  # fmt: skip
+                      y_grid, generalised=None, generalised_grid=20):  # fmt: skip
     """Where positivity (2.40) and App. A.1's condition ∂²f/∂x∂y ≤ 0 hold.
 
     Per (a, b) of the thesis form: the minimum of p_β(ε) over the (ε, β) grid
     and the maximum of ∂²f/∂x∂y over the (z, y) grid; at the fitted (a, b) also
     the full map of ∂²f/∂x∂y over (z, y). With ``generalised`` (its fitted
     parameters in ``FORMS`` order): for that form, the most negative p_β/max p_β
-    per β at the fit, a map of it over (k, ν) around the fit, and ∂²f/∂x∂y over
-    (z, y) at the fit.
+    per β at the fit, a ``generalised_grid`` × ``generalised_grid`` map of it over
+    (k, ν) around the fit, and ∂²f/∂x∂y over (z, y) at the fit.
     """
     import xarray as xr
 
@@ -434,8 +429,8 @@ def stability_dataset(gamma, a_fit, b_fit, *, a_grid, b_grid, eps_grid, beta_gri
         # Positivity around the fit, over the two parameters that shape the distribution's
         # flanks: the crossover k and the lower-tail exponent ν (the others at the fit).
         names = FORMS["generalised"]
-        k_grid = generalised[names.index("k")] * np.geomspace(0.1, 10, y_grid.size // 3)
-        nu_grid = np.linspace(0.0, 3 * generalised[names.index("nu")], y_grid.size // 3)
+        k_grid = generalised[names.index("k")] * np.geomspace(0.1, 10, generalised_grid)
+        nu_grid = np.linspace(0.0, 3 * generalised[names.index("nu")], generalised_grid)
         min_rel = np.empty((nu_grid.size, k_grid.size))
         for i, nu in enumerate(nu_grid):
             for j, k in enumerate(k_grid):
