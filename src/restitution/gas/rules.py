@@ -64,6 +64,7 @@ def exact_rule(e_tr, t_short, t_long, exact):
     u = np.random.random()
     key = np.uint64(np.random.randint(0, 2**62))
     crit = neg_log_tol * (sd_short**2 + sd_long**2) / fine_step * coarse_step / 2.0
-    eps, _ = _solve_refined(zc_short, zc_long, u, key, sd_short, sd_long, fine_step, m, period,
-                            crit, bridge_factor, work)  # fmt: skip
+    # work holds one change of w per fine point of the window, so it cannot overflow.
+    eps, _, _ = _solve_refined(zc_short, zc_long, u, key, sd_short, sd_long, fine_step, m,
+                               period, crit, bridge_factor, work)  # fmt: skip
     return eps, e_tr / (0.5 * (t_short + t_long)), True

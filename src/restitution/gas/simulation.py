@@ -111,7 +111,9 @@ def _exact_tuple(ratio, resolution):
     m = grid.steps_per_slab // coarse.steps_per_slab
     return (grid.step, int(m), float(ratio.period), -math.log(REFINEMENT_TOLERANCE), coarse.step,
             bridge_factors(m), np.empty(coarse.n_short), np.empty(coarse.n_long),
-            _work_arrays(coarse.n_short, coarse.n_long, m), ratio.gamma)  # fmt: skip
+            # Room for a change of w at every fine point of the window: never overflows.
+            _work_arrays(coarse.n_short, coarse.n_long, m, capacity=grid.n_window + 3),
+            ratio.gamma)  # fmt: skip
 
 
 def _dummy_exact():

@@ -51,6 +51,7 @@ from __future__ import annotations
 
 import math
 import numbers
+import threading
 from concurrent.futures import ThreadPoolExecutor
 
 import numba
@@ -486,6 +487,7 @@ class _RefinedSolver:
         variance_rate = (sd_short**2 + sd_long**2) / grid.step
         self.crit = -math.log(REFINEMENT_TOLERANCE) * variance_rate * c.step / 2
         self.bridge_factor = refinement.bridge_factors(self.factor)
+        self._local = threading.local()
 
     def draw(self, rng, n):
         c = self.coarse
@@ -497,14 +499,14 @@ class _RefinedSolver:
 
     def solve(self, noise, m):
         z_short, z_long, u, keys = noise
-        out = np.empty(m)
-        cells = np.empty(m, dtype=np.int64)
         c = self.coarse
-        refinement._solve_refined_batch(
+        work = getattr(self._local, "work", None)  # one set of work arrays per thread
+        if work is None:
+            work = refinement._work_arrays(c.n_short, c.n_long, self.factor)
+        out, _, self._local.work = refinement.solve_batch(
             z_short[:m], z_long[:m], u[:m], keys[:m], self.sd_short, self.sd_long,
             self.grid.step, self.factor, float(self.grid.ratio.period), self.crit,
-            self.bridge_factor, refinement._work_arrays(c.n_short, c.n_long, self.factor),
-            out, cells,
+            self.bridge_factor, work,
         )  # fmt: skip
         return out
 

@@ -1,32 +1,38 @@
-"""Two-level grid for the memory equation: fine steps only where w can change.
+"""Refined grid for the memory equation: fine points only where w can change.
 
 The plain grid of :mod:`.memory_equation` evaluates eq. (2.18) at every fine
-step Δτ. But w(τ) is a running maximum: it changes only in cells where the
-bracket h(τ) = g(τ) − Σ w(τ − νΓ_i) of (2.18) comes up to the current w. Since
-every memory term is non-decreasing, h ≤ g − M(τ_left) inside a coarse cell, and
-g is a Brownian bridge between its values at the cell's ends, so
+step Δτ. But w(τ) is a running maximum: it changes only where the bracket
+h(τ) = g(τ) − Σ w(τ − νΓ_i) of (2.18) comes up to the current w. Every memory
+term is non-decreasing, so h ≤ g − M(τ_left) on any interval, and g is a
+Brownian bridge between its values at the interval's ends, so
 
-    P(max_cell h > w) ≤ exp(−2 (T − g_left)(T − g_right) / (σ² Δ_c)),
+    P(max h > w on the interval) ≤ exp(−2 (T − g_left)(T − g_right) / (σ² Δ)),
     T = w(τ_left) + M(τ_left),   σ² = variance rate of q₁ + q₂
 
 (the law of the maximum of a Brownian bridge; the discrete fine maximum is
-smaller still). A coarse cell of m fine steps is *refined* — its fine values
-of q₁ and q₂ are drawn by Brownian-bridge interpolation and (2.18) is solved
-at every fine step — unless this bound is below ``tolerance``. In an unrefined
-cell w stays constant up to its right end, so the memory terms that later
-cells read from it are known without its fine values.
+smaller still). An interval is *entered* only if this bound exceeds the
+tolerance; otherwise w stays constant across it.
 
-The result is then, sample by sample, the plain fine-grid solution of the
-same fine path, except with probability ≤ ``tolerance`` per cell; the tests
-check exactly that. The start of contact (first passage of a level uniform
-modulo p + s) is found the same way: the fine maximum of the free approach and
-the first fine point above the level are searched only in cells the bound
-cannot exclude.
+The intervals form a tree. Each coarse cell (about 20 per unit τ) is split at
+its middle fine point, recursively, down to leaves of at most ``LEAF`` fine
+steps; a split point is drawn from the bridge between the node's ends (Lévy's
+construction), a leaf's points one after the other. So the fine path is a
+pure function of the coarse noise and a counter-based generator keyed by
+(collision, bridge, phase cell, fine offset): a node can be drawn on demand,
+in any order, and again when its phase cell recurs (q_i has period Γ_i; the
+window p + s holds s or p of them). The cost grows only like a power ≈ 0.35 of
+the resolution where the noise is large (small β), since only the nodes near a
+crossing of the threshold are entered. That lets the default grid follow
+Δτ ∝ β down to β → 0, where a plain grid leaves an atom at ε = 1/ξ.
 
-Fine values are drawn lazily from a counter-based generator keyed by
-(collision, bridge, phase cell, step), so they do not depend on the order in
-which cells are refined, and a phase cell of q_i that recurs (q_i has period
-Γ_i, the window p + s holds s or p of them) reuses its values.
+The result is, sample by sample, the plain fine-grid solution of the same fine
+path, except with probability ≤ tolerance per entered node; the tests check
+exactly that, bit for bit. The start of contact (first passage of a level
+uniform modulo p + s) is found the same way: the fine maximum of the free
+approach and the first fine point above the level are searched only in nodes
+the bound cannot exclude. w itself is kept as its list of changes (it is a
+step function), read by each memory term through a pointer that only moves
+forward.
 """
 
 from __future__ import annotations
@@ -126,67 +132,46 @@ def counter_normal(counter):
     return _normal_slow(counter, hz, iz)
 
 
-@numba.njit(cache=True, nogil=True)
-def _fill_phase_cell(coarse, cell, m, step_sd, key, stream, bridge_factor, out):
-    """Brownian-bridge interpolation of one coarse cell of a periodic bridge.
+#: Largest node (in fine steps) that is filled sequentially instead of split in two.
+LEAF = 8
+#: Depth of the explicit DFS stack (a cell of 2**60 fine steps would need 61).
+_STACK = 64
+#: The three sweeps of one collision (see :func:`_solve_refined`).
+_TOP, _PASSAGE, _WINDOW = 0, 1, 2
+#: Sentinel time after the last change of w.
+_END = np.iinfo(np.int64).max
 
-    ``out[0] = coarse[cell]``, ``out[m] = coarse[cell + 1]`` (periodic) and
-    ``out[1 … m−1]`` the fine values: x_j = x_{j−1} + (b − x_{j−1})/(m − j + 1)
-    + σ √((m − j)/(m − j + 1)) z_j, the exact conditional law of a Brownian
-    path between its values at the cell's ends. z_j = counter_normal of a
-    counter derived from (key, stream, cell, j).
-    """
-    n = coarse.shape[0]
-    left = coarse[cell]
-    right = coarse[cell + 1] if cell + 1 < n else coarse[0]
-    out[0] = left
-    out[m] = right
-    base = _splitmix64(
+
+@numba.njit(cache=True, nogil=True, inline="always")
+def _cell_base(key, stream, cell):
+    """Counter base of phase cell ``cell`` of bridge ``stream`` in collision ``key``."""
+    return _splitmix64(
         key ^ (np.uint64(stream) << np.uint64(62)) ^ (np.uint64(cell) << np.uint64(32))
     )
-    x = left
-    for j in range(1, m):
-        z = counter_normal(base + np.uint64(j) * _SPREAD)
-        # bridge_factor[0, j] = 1/(m − j + 1), bridge_factor[1, j] = √((m − j)/(m − j + 1))
-        x = x + (right - x) * bridge_factor[0, j] + step_sd * bridge_factor[1, j] * z
-        out[j] = x
 
 
 @numba.njit(cache=True, nogil=True, inline="always")
-def _ensure(cache, have, coarse, cell, m, step_sd, key, stream, bridge_factor):
-    if not have[cell]:
-        _fill_phase_cell(coarse, cell, m, step_sd, key, stream, bridge_factor, cache[cell])
-        have[cell] = True
+def _split_value(x_lo, x_hi, lo, k, hi, step_sd, z):
+    """Brownian bridge at fine point k between (lo, x_lo) and (hi, x_hi).
 
-
-@numba.njit(cache=True, nogil=True, inline="always")
-def _coarse_memory(s_c, w_c, point, shift):
-    """Running memory sum at coarse point ``point``: S(point − shift) + w(point − shift)."""
-    if point >= shift:
-        return s_c[point - shift] + w_c[point - shift]
-    return 0.0
-
-
-@numba.njit(cache=True, nogil=True, inline="always")
-def _g_right(c, wrap, free_c, f0, npc, period):
-    """g at the right coarse point of absolute cell c (the plain grid's value, bit for bit)."""
-    c_right = c + 1
-    if c_right >= npc:
-        return (free_c[c_right - npc] - f0) + (wrap + period)
-    return (free_c[c_right] - f0) + wrap
-
-
-@numba.njit(cache=True, nogil=True, inline="always")
-def _refine_cell(c, f1, have1, q1c, f2, have2, q2c, m, sd_short, sd_long, key, bridge_factor):
-    """Make sure the fine values of both bridges exist in absolute coarse cell c.
-
-    Returns the phase cells (c mod n₁, c mod n₂) that index them.
+    Mean x_lo + (x_hi − x_lo)(k − lo)/(hi − lo), variance σ²(k − lo)(hi − k)/(hi − lo),
+    σ² the variance of one fine step: the exact conditional law (Lévy's
+    construction of Brownian motion).
     """
-    a1 = c % q1c.shape[0]
-    a2 = c % q2c.shape[0]
-    _ensure(f1, have1, q1c, a1, m, sd_short, key, 0, bridge_factor)
-    _ensure(f2, have2, q2c, a2, m, sd_long, key, 1, bridge_factor)
-    return a1, a2
+    n = hi - lo
+    a = k - lo
+    return x_lo + (x_hi - x_lo) * (a / n) + step_sd * math.sqrt(a * (hi - k) / n) * z
+
+
+@numba.njit(cache=True, nogil=True, inline="always")
+def _leaf_value(x_prev, x_hi, inverse_remaining, sd_remaining, step_sd, z):
+    """Point j of a leaf of n fine steps, from point j − 1 and the leaf's right end b.
+
+    x_j = x_{j−1} + (b − x_{j−1})/(n − j + 1) + σ √((n − j)/(n − j + 1)) z_j: the
+    exact conditional law of a Brownian path given x_{j−1} and b (the two weights
+    come from :func:`bridge_factors`).
+    """
+    return x_prev + (x_hi - x_prev) * inverse_remaining + step_sd * sd_remaining * z
 
 
 @numba.njit(cache=True, nogil=True, inline="always")
@@ -199,190 +184,459 @@ def _may_exceed(level, a, b, crit):
 
 @numba.njit(cache=True, nogil=True)
 def _solve_refined(zc_short, zc_long, u, key, sd_short, sd_long, fine_step, m, period, crit,
-                   bridge_factor, work):  # fmt: skip
-    """ε of one collision on the two-level grid (see module docstring).
+                   factor, work):  # fmt: skip
+    """ε of one collision on the refined grid (see module docstring).
 
-    ``work`` is a tuple of preallocated arrays (see :func:`_work_arrays`).
-    Returns (ε, number of refined window cells).
+    ``crit`` is the bridge-maximum bound's critical value for one coarse cell,
+    ``factor`` the leaf weights of :func:`bridge_factors`, ``work`` the arrays of
+    :func:`_work_arrays`. Returns (ε, number of fine points visited, overflow):
+    ``overflow`` (with ε = NaN) if the list of changes of w in ``work`` is full;
+    the caller then solves again with a longer one (:func:`solve_batch`).
+
+    One loop runs three sweeps over coarse cells: ``_TOP`` finds the fine
+    maximum of the free approach F over one period, ``_PASSAGE`` the first fine
+    point at or above the level L, ``_WINDOW`` solves (2.18) over the window.
+    In each cell it walks the tree of fine points depth first, left to right
+    (so in time order), entering a node only if the bridge-maximum bound
+    cannot exclude that the sweep's threshold is reached inside it.
+
+    Everything is in this one function on purpose: numba reference-counts
+    the arrays passed to helpers, inlined or not, and that cost ~100 ns per
+    fine point, ten times the work itself.
     """
-    (q1c, q2c, f1, f2, have1, have2, free_c, w_c, s1_c, s2_c, refined, w_f) = work
+    (q1c, q2c, free_c, stack_i, stack_x, point_i, point_x, pointers, change_t, change_w,
+     w_c, s1_c, s2_c) = work  # fmt: skip
     n1c = zc_short.shape[0]
     n2c = zc_long.shape[0]
     npc = free_c.shape[0] - 1
+    shift1 = n1c * m  # memory shifts Γ₁, Γ₂ in fine steps
+    shift2 = n2c * m
+    slot2 = npc // n1c  # pointer slots: ν Γ₁ for ν = 1 … s, then μ Γ₂ for μ = 1 … p
     periodic_bridge(zc_short, sd_short * math.sqrt(m), q1c)
     periodic_bridge(zc_long, sd_long * math.sqrt(m), q2c)
-    have1[:] = False
-    have2[:] = False
-
     # Free approach F = τ + q₁ + q₂ at the coarse points of one period.
     top = free_approach(q1c, q2c, fine_step, m, free_c[:npc])
     free_c[npc] = free_c[0] + period
+    crit_step = crit / m
 
-    # Fine maximum of F over the period: refine only cells that could exceed it.
-    for c in range(npc):
-        if _may_exceed(top, free_c[c], free_c[c + 1], crit):
-            a1, a2 = _refine_cell(c, f1, have1, q1c, f2, have2, q2c, m, sd_short, sd_long, key,
-                                  bridge_factor)  # fmt: skip
-            for o in range(1, m):
-                f = (c * m + o) * fine_step + f1[a1, o] + f2[a2, o]
-                if f > top:
-                    top = f
-
-    # First fine point at or above the level L, uniform modulo the period.
-    level = (top - period) + u * period
-    start = -1
+    level = 0.0
+    t0 = 0
+    start = 0
+    c_start = 0
+    o_start = 0
     f0 = 0.0
-    for c in range(npc):
-        if free_c[c] >= level:
-            start = c * m
-            f0 = free_c[c]
-            break
-        if _may_exceed(level, free_c[c], free_c[c + 1], crit):
-            a1, a2 = _refine_cell(c, f1, have1, q1c, f2, have2, q2c, m, sd_short, sd_long, key,
-                                  bridge_factor)  # fmt: skip
-            for o in range(1, m):
-                f = (c * m + o) * fine_step + f1[a1, o] + f2[a2, o]
-                if f >= level:
-                    start = c * m + o
-                    f0 = f
-                    break
-            if start >= 0:
-                break
-    if start < 0:  # unreachable: the maximum itself is at or above the level
-        start = 0
-        f0 = free_c[0]
-    c_start = start // m
-    o_start = start - c_start * m
+    w = 0.0  # running maximum of (2.18) …
+    memory = 0.0  # … and Σ memory at the last point visited
+    n_change = 1
+    visited = 0
+    overflow = False
 
-    # Window cells κ = 0 … npc cover absolute coarse cells c_start + κ; coarse
-    # point κ sits at window time κ m − o_start (fine steps after contact).
-    n1cc = n1c  # memory shifts in coarse cells
-    n2cc = n2c
-    w_run = 0.0
-    n_refined = 0
-    for kappa in range(npc + 1):
-        # Coarse point κ: its w is the running maximum so far; its memory sums.
-        w_c[kappa] = w_run
-        s1 = _coarse_memory(s1_c, w_c, kappa, n1cc)
-        s2 = _coarse_memory(s2_c, w_c, kappa, n2cc)
-        s1_c[kappa] = s1
-        s2_c[kappa] = s2
-        if kappa == npc and o_start == 0:
-            break  # the window ends at this coarse point
-        c = c_start + kappa
+    sweep = _TOP
+    index = 0
+    # Phase cells c mod n₁, c mod n₂ of the current cell, kept as wrapping counters:
+    # integer division would cost more than the rest of a cell's work.
+    a1 = 0
+    a2 = 0
+    nu1 = 0  # memory terms in effect at the last window time: t // Γ₁, t // Γ₂
+    nu2 = 0
+    next1 = shift1
+    next2 = shift2
+    while True:
+        # ---- the next cell of the sweep: c, its wrap, the wanted points (o_lo, o_hi]
         wrap = 0.0
-        if c >= npc:
-            c -= npc
-            wrap = period
-        o_lo = o_start if kappa == 0 else 0
-        o_hi = o_start if kappa == npc else m
-        full = kappa > 0 and kappa < npc
-        # g at the cell's right coarse point (needed in both branches when full).
-        if full:
-            g_left = (free_c[c] - f0) + wrap
-            g_right = _g_right(c, wrap, free_c, f0, npc, period)
-            threshold = w_run + s1 + s2
-            if not _may_exceed(threshold, g_left, g_right, crit):
-                refined[kappa] = False
-                # Only the right end: its memory sums are those of coarse point κ + 1.
-                m1 = _coarse_memory(s1_c, w_c, kappa + 1, n1cc)
-                m2 = _coarse_memory(s2_c, w_c, kappa + 1, n2cc)
-                h = g_right - m1 - m2
-                if h > w_run:
-                    w_run = h
+        right_point = False
+        if sweep == _TOP:
+            if index == npc:
+                sweep = _PASSAGE
+                index = 0
+                a1 = 0
+                a2 = 0
+                level = (top - period) + u * period
                 continue
-        refined[kappa] = True
-        n_refined += 1
-        a1, a2 = _refine_cell(c, f1, have1, q1c, f2, have2, q2c, m, sd_short, sd_long, key,
-                              bridge_factor)  # fmt: skip
-        w_f[kappa, o_lo] = w_run
-        for o in range(o_lo + 1, o_hi + 1):
-            f = (c * m + o) * fine_step + f1[a1, o] + f2[a2, o]
-            if o == m:
-                # The right coarse point; same value as the plain grid's free[j].
-                g = _g_right(c, wrap, free_c, f0, npc, period)
-                m1 = _coarse_memory(s1_c, w_c, kappa + 1, n1cc)
-                m2 = _coarse_memory(s2_c, w_c, kappa + 1, n2cc)
-            else:
-                g = (f - f0) + wrap
-                m1 = _memory(w_c, w_f, refined, kappa, o, n1cc, o_start)
-                m2 = _memory(w_c, w_f, refined, kappa, o, n2cc, o_start)
-            h = g - m1 - m2
-            if h > w_run:
-                w_run = h
-            w_f[kappa, o] = w_run
-    return w_run - 1.0, n_refined
-
-
-@numba.njit(cache=True, nogil=True, inline="always")
-def _memory(w_c, w_f, refined, kappa, o, shift_coarse, o_start):
-    """Σ_ν w(τ − νΓ_i) at fine offset o of window cell κ, summed from the farthest term.
-
-    The order matches the plain grid's running sum, so both give the same bits.
-    In an unrefined cell w is constant up to its right end: its left value.
-    Terms before the start of contact (cell 0, offset < o_start) are absent.
-    """
-    total = 0.0
-    nu = kappa // shift_coarse
-    if nu >= 1 and kappa - nu * shift_coarse == 0 and o < o_start:
-        nu -= 1
-    while nu >= 1:
-        kk = kappa - nu * shift_coarse
-        if refined[kk]:
-            total += w_f[kk, o]
+            c = index
+            o_lo = 0
+            o_hi = m - 1
+            enter = _may_exceed(top, free_c[c], free_c[c + 1], crit)
+        elif sweep == _PASSAGE:
+            c = index
+            if index == npc or free_c[c] >= level:
+                # The coarse point c is the first passage (index == npc cannot
+                # happen: the maximum itself is at or above the level).
+                start = (c % npc) * m
+                f0 = free_c[c % npc]
+                sweep = _WINDOW
+                index = 0
+                continue
+            o_lo = 0
+            o_hi = m - 1
+            enter = _may_exceed(level, free_c[c], free_c[c + 1], crit)
         else:
-            total += w_c[kk]
-        nu -= 1
-    return total
+            if index == 0:
+                c_start = start // m
+                o_start = start - c_start * m
+                a1 = c_start % n1c
+                a2 = c_start % n2c
+                change_t[0] = 0
+                change_w[0] = 0.0
+                change_t[1] = _END
+                pointers[:] = 0
+                w_c[0] = 0.0
+            kappa = index
+            if kappa > npc or (kappa == npc and o_start == 0):
+                break  # the window ended at the point start + (p + s)
+            c = c_start + kappa
+            if c >= npc:
+                c -= npc
+                wrap = period
+            o_lo = o_start if kappa == 0 else 0
+            o_hi = o_start if kappa == npc else m - 1
+            right_point = kappa < npc
+            # Window time of offset o in this cell: t = t0 + o.
+            t0 = kappa * m - o_start
+            threshold = w + memory + f0 - wrap
+            enter = (kappa == 0 or kappa == npc
+                     or _may_exceed(threshold, free_c[c], free_c[c + 1], crit))  # fmt: skip
+        index += 1
+
+        # ---- walk the cell's tree; visit points in time order ----------------------
+        b1 = a1 + 1 if a1 + 1 < n1c else 0
+        b2 = a2 + 1 if a2 + 1 < n2c else 0
+        base1 = _cell_base(key, 0, a1)
+        base2 = _cell_base(key, 1, a2)
+        origin = c * m
+        sp = 0
+        if enter:
+            stack_i[0, 0] = 0
+            stack_i[0, 1] = m
+            stack_i[0, 2] = 0
+            stack_x[0, 0] = q1c[a1]
+            stack_x[0, 1] = q2c[a2]
+            stack_x[0, 2] = q1c[b1]
+            stack_x[0, 3] = q2c[b2]
+            sp = 1
+        n_points = 0
+        stop = False
+        while True:
+            # Visit the points found by the last node (or the cell's right end).
+            for i in range(n_points):
+                o = point_i[i]
+                y1 = point_x[i, 0]
+                y2 = point_x[i, 1]
+                visited += 1
+                if o == m:
+                    # The right coarse point, with the plain grid's value of g there.
+                    f = free_c[c + 1]
+                    g_wrap = wrap
+                    if c + 1 == npc:
+                        f = free_c[0]
+                        g_wrap = wrap + period
+                else:
+                    f = (origin + o) * fine_step + y1 + y2
+                    g_wrap = wrap
+                if sweep == _TOP:
+                    if f > top:
+                        top = f
+                elif sweep == _PASSAGE:
+                    if f >= level:
+                        start = origin + o
+                        f0 = f
+                        stop = True
+                        break
+                else:
+                    # Eq. (2.18): h = g − Σ_ν w(t − νΓ₁) − Σ_μ w(t − μΓ₂), each sum from
+                    # its farthest term, as the plain grid's running sums add them.
+                    t = t0 + o
+                    while t >= next1:
+                        nu1 += 1
+                        next1 += shift1
+                    while t >= next2:
+                        nu2 += 1
+                        next2 += shift2
+                    h = (f - f0) + g_wrap
+                    memory = 0.0
+                    if o == m:
+                        # A coarse point: the memory sums as running sums over coarse
+                        # points, S(κ) = S(κ − n_i) + w(κ − n_i), the same bits.
+                        point = kappa + 1
+                        m1 = 0.0
+                        m2 = 0.0
+                        if point >= n1c:
+                            m1 = s1_c[point - n1c] + w_c[point - n1c]
+                        if point >= n2c:
+                            m2 = s2_c[point - n2c] + w_c[point - n2c]
+                        s1_c[point] = m1
+                        s2_c[point] = m2
+                        h = h - m1 - m2
+                        memory = m1 + m2
+                    for b in range(2 if nu1 + nu2 > 0 and o < m else 0):
+                        shift = shift1 if b == 0 else shift2
+                        slot0 = 0 if b == 0 else slot2
+                        total = 0.0
+                        nu = nu1 if b == 0 else nu2
+                        while nu >= 1:
+                            # w at t − ν shift: its last change at or before then. Each
+                            # term's time only grows, so it keeps a pointer (O(1) amortised).
+                            when = t - nu * shift
+                            slot = slot0 + nu - 1
+                            p = pointers[slot]
+                            while change_t[p + 1] <= when:  # a sentinel ends the list
+                                p += 1
+                            pointers[slot] = p
+                            total += change_w[p]
+                            nu -= 1
+                        h -= total
+                        memory += total
+                    if h > w:
+                        w = h
+                        if n_change + 1 == change_t.shape[0]:
+                            overflow = True  # the caller grows the list and solves again
+                            stop = True
+                            break
+                        change_t[n_change] = t
+                        change_w[n_change] = h
+                        n_change += 1
+                        change_t[n_change] = _END
+                    if o == m:
+                        w_c[kappa + 1] = w
+            n_points = 0
+            if stop:
+                break
+            if sp == 0:
+                if right_point:
+                    right_point = False
+                    point_i[0] = m
+                    n_points = 1
+                    continue
+                break
+
+            # ---- the next node
+            sp -= 1
+            lo = stack_i[sp, 0]
+            hi = stack_i[sp, 1]
+            y1_lo = stack_x[sp, 0]
+            y2_lo = stack_x[sp, 1]
+            y1_hi = stack_x[sp, 2]
+            y2_hi = stack_x[sp, 3]
+            if stack_i[sp, 2] == 1 and o_lo < lo and lo <= o_hi:
+                # A right child: its left end (the parent's split point) comes first.
+                point_i[0] = lo
+                point_x[0, 0] = y1_lo
+                point_x[0, 1] = y2_lo
+                n_points = 1
+            first = max(lo, o_lo)  # the node's wanted points j: first < j ≤ last
+            last = min(hi - 1, o_hi)
+            if first >= last:
+                continue
+            if lo >= o_lo and hi <= o_hi + 1:
+                # A whole node after the last point visited (lo): the bound applies.
+                if sweep == _TOP:
+                    threshold = top
+                elif sweep == _PASSAGE:
+                    threshold = level
+                else:
+                    # h ≤ g − Σ memory(lo) inside: every memory term is non-decreasing.
+                    threshold = w + memory + f0 - wrap
+                f_lo = (origin + lo) * fine_step + y1_lo + y2_lo
+                f_hi = (origin + hi) * fine_step + y1_hi + y2_hi
+                if not _may_exceed(threshold, f_lo, f_hi, crit_step * (hi - lo)):
+                    continue
+            n = hi - lo
+            if n <= LEAF:
+                # Before the first memory term (window time < Γ₁) eq. (2.18) is a running
+                # maximum of g: visited here directly, the hot path at large β.
+                direct = sweep == _WINDOW and t0 + hi < shift1 and t0 + hi < shift2
+                # A right child's left end waits in the buffer; it must come first.
+                pending = direct and n_points == 1
+                if pending:
+                    n_points = 0
+                y1 = y1_lo
+                y2 = y2_lo
+                for j in range(0 if pending else 1, n):
+                    o = lo + j
+                    if j > 0:
+                        z1 = counter_normal(base1 + np.uint64(o) * _SPREAD)
+                        z2 = counter_normal(base2 + np.uint64(o) * _SPREAD)
+                        y1 = _leaf_value(y1, y1_hi, factor[n, 0, j], factor[n, 1, j], sd_short, z1)
+                        y2 = _leaf_value(y2, y2_hi, factor[n, 0, j], factor[n, 1, j], sd_long, z2)
+                    if j == 0 or (first < o and o <= last):
+                        if direct:
+                            visited += 1
+                            h = (((origin + o) * fine_step + y1 + y2) - f0) + wrap
+                            if h > w:
+                                w = h
+                                if n_change + 1 == change_t.shape[0]:
+                                    overflow = True
+                                    break
+                                change_t[n_change] = t0 + o
+                                change_w[n_change] = h
+                                n_change += 1
+                                change_t[n_change] = _END
+                        else:
+                            point_i[n_points] = o
+                            point_x[n_points, 0] = y1
+                            point_x[n_points, 1] = y2
+                            n_points += 1
+                if overflow:
+                    break
+                continue
+            k = (lo + hi) >> 1
+            y1_k = _split_value(y1_lo, y1_hi, lo, k, hi, sd_short,
+                                counter_normal(base1 + np.uint64(k) * _SPREAD))  # fmt: skip
+            y2_k = _split_value(y2_lo, y2_hi, lo, k, hi, sd_long,
+                                counter_normal(base2 + np.uint64(k) * _SPREAD))  # fmt: skip
+            # The right child goes first on the stack, so the left one (earlier) runs
+            # first; the right child's left end k is visited when it comes off the stack.
+            stack_i[sp, 0] = k
+            stack_i[sp, 1] = hi
+            stack_i[sp, 2] = 1
+            stack_x[sp, 0] = y1_k
+            stack_x[sp, 1] = y2_k
+            stack_x[sp, 2] = y1_hi
+            stack_x[sp, 3] = y2_hi
+            stack_i[sp + 1, 0] = lo
+            stack_i[sp + 1, 1] = k
+            stack_i[sp + 1, 2] = 0
+            stack_x[sp + 1, 0] = y1_lo
+            stack_x[sp + 1, 1] = y2_lo
+            stack_x[sp + 1, 2] = y1_k
+            stack_x[sp + 1, 3] = y2_k
+            sp += 2
+        if overflow:
+            return np.nan, visited, True
+        if stop:  # the first passage is the fine point just found
+            sweep = _WINDOW
+            index = 0
+        a1 = b1
+        a2 = b2
+    return w - 1.0, visited, False
 
 
-def _work_arrays(n1c, n2c, m):
+def _work_arrays(n1c, n2c, m, capacity=None):
+    """Preallocated arrays of :func:`_solve_refined` for a coarse grid of n₁, n₂ cells.
+
+    ``capacity`` bounds the number of changes of w in one collision; by default
+    one per fine point of the window (never exceeded), at most 2**16.
+    """
     npc = (n1c * n2c) // math.gcd(n1c, n2c)  # = p s (p+s) Kc
+    shifts = npc // n1c + npc // n2c  # = s + p memory terms at most
+    if capacity is None:
+        capacity = min(npc * m + 3, 1 << 16)
     return (
         np.empty(n1c),
         np.empty(n2c),
-        np.empty((n1c, m + 1)),
-        np.empty((n2c, m + 1)),
-        np.zeros(n1c, dtype=np.bool_),
-        np.zeros(n2c, dtype=np.bool_),
         np.empty(npc + 1),
-        np.empty(npc + 2),
-        np.empty(npc + 2),
-        np.empty(npc + 2),
-        np.zeros(npc + 1, dtype=np.bool_),
-        np.empty((npc + 1, m + 1)),
+        np.zeros((_STACK, 3), dtype=np.int64),
+        np.zeros((_STACK, 4)),
+        np.zeros(LEAF + 1, dtype=np.int64),
+        np.zeros((LEAF + 1, 2)),
+        np.zeros(shifts, dtype=np.int64),
+        np.zeros(capacity, dtype=np.int64),
+        np.zeros(capacity),
+        np.zeros(npc + 2),
+        np.zeros(npc + 2),
+        np.zeros(npc + 2),
     )
 
 
 def bridge_factors(m):
-    """Rows 1/(m − j + 1) and √((m − j)/(m − j + 1)), j = 0 … m: bridge-interpolation weights."""
-    j = np.arange(m + 1)
-    remaining = m - j + 1.0
-    return np.ascontiguousarray(np.stack([1.0 / remaining, np.sqrt((m - j) / remaining)]))
+    """Leaf weights: ``[n, 0, j] = 1/(n − j + 1)``, ``[n, 1, j] = √((n − j)/(n − j + 1))``.
+
+    For every leaf length n ≤ min(m, ``LEAF``) and point j = 0 … n of the leaf.
+    """
+    size = min(int(m), LEAF)
+    out = np.zeros((size + 1, 2, size + 1))
+    for n in range(1, size + 1):
+        j = np.arange(n + 1)
+        remaining = n - j + 1.0
+        out[n, 0, : n + 1] = 1.0 / remaining
+        out[n, 1, : n + 1] = np.sqrt((n - j) / remaining)
+    return out
 
 
 @numba.njit(cache=True, nogil=True)
 def _solve_refined_batch(zc_short, zc_long, u, keys, sd_short, sd_long, fine_step, m, period,
-                         crit, bridge_factor, work, out, cells):  # fmt: skip
-    for r in range(out.shape[0]):
-        out[r], cells[r] = _solve_refined(
+                         crit, factor, work, out, visited, first):  # fmt: skip
+    """Solve rows first, first + 1, … until one overflows ``work``; return that row (or n)."""
+    for r in range(first, out.shape[0]):
+        eps, count, overflow = _solve_refined(
             zc_short[r], zc_long[r], u[r], keys[r], sd_short, sd_long, fine_step, m, period,
-            crit, bridge_factor, work,
+            crit, factor, work,
         )  # fmt: skip
+        if overflow:
+            return r
+        out[r] = eps
+        visited[r] = count
+    return out.shape[0]
+
+
+def solve_batch(zc_short, zc_long, u, keys, sd_short, sd_long, fine_step, m, period, crit,
+                factor, work):  # fmt: skip
+    """ε and fine points visited for every row of the coarse noise.
+
+    ``work`` (:func:`_work_arrays`) is replaced by one with twice the capacity
+    whenever a collision overflows it, and that collision solved again (the
+    result is a pure function of its noise). Returns (ε, visited, work).
+    """
+    n = zc_short.shape[0]
+    out = np.empty(n)
+    visited = np.empty(n, dtype=np.int64)
+    first = 0
+    while True:
+        first = _solve_refined_batch(
+            zc_short, zc_long, u, keys, sd_short, sd_long, fine_step, m, period, crit, factor,
+            work, out, visited, first,
+        )  # fmt: skip
+        if first == n:
+            return out, visited, work
+        n1c, n2c = zc_short.shape[1], zc_long.shape[1]
+        work = _work_arrays(n1c, n2c, m, capacity=2 * work[-1].shape[0])
 
 
 @numba.njit(cache=True, nogil=True)
-def _fill_all(coarse, m, step_sd, key, stream, bridge_factor, out):
+def _fill_cell(x_lo, x_hi, base, m, step_sd, factor, stack_i, out):
+    """Every fine value of one phase cell's tree (``out[0 … m]``), for tests."""
+    out[0] = x_lo
+    out[m] = x_hi
+    stack_i[0, 0] = 0
+    stack_i[0, 1] = m
+    sp = 1
+    while sp > 0:
+        sp -= 1
+        lo = stack_i[sp, 0]
+        hi = stack_i[sp, 1]
+        n = hi - lo
+        if n <= LEAF:
+            y = out[lo]
+            for j in range(1, n):
+                y = _leaf_value(y, out[hi], factor[n, 0, j], factor[n, 1, j], step_sd,
+                                counter_normal(base + np.uint64(lo + j) * _SPREAD))  # fmt: skip
+                out[lo + j] = y
+            continue
+        k = (lo + hi) >> 1
+        out[k] = _split_value(out[lo], out[hi], lo, k, hi, step_sd,
+                              counter_normal(base + np.uint64(k) * _SPREAD))  # fmt: skip
+        stack_i[sp, 0] = k
+        stack_i[sp, 1] = hi
+        stack_i[sp + 1, 0] = lo
+        stack_i[sp + 1, 1] = k
+        sp += 2
+
+
+@numba.njit(cache=True, nogil=True)
+def _fill_all(coarse, m, step_sd, key, stream, factor, out):
     row = np.empty(m + 1)
+    stack_i = np.zeros((_STACK, 3), dtype=np.int64)
     n = coarse.shape[0]
     for c in range(n):
-        _fill_phase_cell(coarse, c, m, step_sd, key, stream, bridge_factor, row)
+        right = coarse[c + 1] if c + 1 < n else coarse[0]
+        _fill_cell(coarse[c], right, _cell_base(key, stream, c), m, step_sd, factor, stack_i,
+                   row)  # fmt: skip
         for o in range(m):
             out[c * m + o] = row[o]
 
 
 def fill_all_phase_cells(zc, key, m, step_sd, stream):
-    """The complete fine bridge that the two-level solver samples from lazily (for tests).
+    """The complete fine bridge that the refined solver samples from lazily (for tests).
 
     Parameters
     ----------
