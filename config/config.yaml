@@ -8,8 +8,9 @@ pbeta:
   gammas: ["4/5", "1/2", "1"]
   beta: {min: 0.1, max: 100.0, count: 16}   # log-spaced
   samples_per_beta: 100000
-  # Points per unit tau. 3200 keeps the bias of <eps> at ~1e-4 (README), below the
-  # statistical error of 10^5 samples at beta >= 10, where the fits are most sensitive.
+  # Points per unit tau, at least. 3200 keeps the bias of <eps> at ~1e-4 (README), below
+  # the statistical error of 10^5 samples at beta >= 10, where the fits are most
+  # sensitive; below beta = 0.5 the default delta tau = beta/1600 is finer and used.
   resolution: 3200
   bins: 140
   stability_grid: 25                         # (a, b) map of the analytic form

@@ -109,6 +109,45 @@ def test_high_temperature_limit_uniform():
     assert np.mean(eps > 1 / xi - 1e-9) < 0.1
 
 
+def test_high_temperature_limit_uniform_default_resolution():
+    """The issue's stability test: at β = 1e-3, 4000 samples from
+    ``sample_exact(..., resolution=None)`` pass a KS test against the uniform law on
+    [ξ, 1/ξ] (p > 1e-3), for γ = 1/2 (p + s = 3, where App. A.4's limit is reached).
+
+    The default grid (Δτ = β/1600, r = 1.6e6, ~0.6 s here) keeps the atom at ε = 1/ξ
+    below 1 %; the old default, Δτ = β/10, left 7 % there and failed (KS 0.072).
+    """
+    eps = sample_exact("1/2", 1e-3, 4000, seed=21)
+    assert stats.kstest(eps, stats.uniform(loc=0.5, scale=1.5).cdf).pvalue > 1e-3
+    assert np.mean(eps > 2 - 1e-9) < 0.01
+
+
+def test_high_temperature_limit_is_slow_for_four_fifths():
+    """For γ = 4/5 the law of (2.18) at β = 1e-3 is still far from uniform, at any grid:
+    the KS distance to the uniform law is ≈ 0.16 at the default (r = 1.6e6) and at four
+    times that, with hardly any atom: physics, not discretisation (README). The mean
+    approaches the uniform law's (ξ + 1/ξ)/2 = 4.06 from below as β falls."""
+    uniform = stats.uniform(loc=1 / 8, scale=8 - 1 / 8).cdf
+    default = sample_exact("4/5", 1e-3, 1500, seed=22)
+    finer = sample_exact("4/5", 1e-3, 1500, seed=22, resolution=4 * 1_600_000)
+    for eps in (default, finer):
+        assert stats.kstest(eps, uniform).statistic > 0.1  # p < 1e-13 at n = 1500
+        assert np.mean(eps > 8 - 1e-9) < 0.01
+    assert abs(default.mean() - finer.mean()) < 0.15  # standard error ≈ 0.05 each
+    assert default.mean() < 4.06 - 0.4  # measured 3.31 ± 0.03 (4000 samples)
+
+
+def test_default_resolution_bounds_the_grid_atom():
+    """Δτ = β/1600 below β = 2: the atom at ε = 1/ξ, ≈ 0.2 √(Δτ/β) = 0.5 %, stays below
+    1 % where the noise is large (γ = 1/2, β = 0.01; 10⁴ samples, counting error 0.07 %)."""
+    from restitution.rods import default_resolution
+
+    assert default_resolution("1/2", 0.01) == 160_000
+    assert default_resolution("4/5", 10.0) == 800
+    eps = sample_exact("1/2", 0.01, 10_000, seed=23)
+    assert np.mean(eps > 2 - 1e-9) < 0.01
+
+
 def test_low_beta_grid_atom_shrinks_with_resolution():
     """The atom at ε = 1/ξ is a grid artefact: its mass falls like √(Δτ/β)."""
     coarse = sample_exact("1/2", 1e-3, 2000, seed=11, resolution=2000)

@@ -60,8 +60,10 @@ properties:
         type: [integer, "null"]
         minimum: 1
         description: >
-          Grid points per unit time for solving the memory equation (2.18);
-          null lets the solver choose.
+          Grid points per unit time for solving the memory equation (2.18), at
+          least (a multiple of p*s for every gamma); below beta = 2 the solver's
+          default, delta tau = beta/1600, is used where it is finer. null: the
+          solver's default everywhere.
       bins:
         type: integer
         minimum: 2

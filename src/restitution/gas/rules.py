@@ -9,7 +9,7 @@ The event loop (:mod:`.ring`) is shared; only this choice differs (ch. 3.2):
   tabulated inverse of :mod:`restitution.rods.sampling`.
 * ``exact`` — ε from the memory equation (2.18) solved for this collision,
   each rod's bridge with its *own* bath temperature in (2.21), by the
-  two-level solver of :mod:`restitution.rods.refinement`.
+  refined solver of :mod:`restitution.rods.refinement`.
 
 The event loop branches on the rule's integer (``RULES``) and calls
 :func:`approximate_rule` or :func:`exact_rule`. The loop is compiled once per

@@ -37,14 +37,17 @@ biased the same way): for γ = 4/5 the bias of ⟨ε⟩ falls roughly like
 r^−0.9 with the resolution r, to about −4e-4 at r = 800 (``benchmarks/``,
 README). As β → 0 the path rises by p + s within a time ~(p + s)²β around the
 maximum of q; when the chosen start is the grid maximum itself the plateau of
-w is zero and ε = 1/ξ exactly, an artefact of mass ≈ 0.2 √(Δτ/β).
-:func:`default_resolution` therefore ties Δτ to β at small β (Δτ = β/10).
+w is zero and ε = 1/ξ exactly, an artefact of mass ≈ 0.2 √(Δτ/β) (measured
+for γ = 1/2 from β = 0.1 to 1e-3). :func:`default_resolution` therefore ties
+Δτ to β at small β: Δτ = β/1600, an atom below 0.6 %.
 
-Cost. :func:`sample_exact` uses by default the two-level scheme of
-:mod:`.refinement`: a coarse grid (about 20 points per unit τ) refined to the
-requested resolution only in cells where w can change, which returns the same
-fine-grid solution (bit for bit, tested) at a fraction of the work;
-``scheme="grid"`` evaluates every fine step.
+Cost. :func:`sample_exact` uses by default the refined scheme of
+:mod:`.refinement`: a coarse grid (about 20 points per unit τ) whose cells are
+split, as a tree, down to the requested resolution only where w can change.
+It returns the same fine-grid solution (bit for bit, tested) at a fraction of
+the work, and its cost grows only like r^0.35 where the noise is large, which
+is what makes Δτ = β/1600 affordable (5e3 collisions/s at β = 1e-3, γ = 4/5,
+r = 1.6e6); ``scheme="grid"`` evaluates every fine step.
 """
 
 from __future__ import annotations
@@ -73,11 +76,12 @@ __all__ = [
 
 #: Resolution (grid points per unit τ) used at β ≥ STEPS_PER_BETA / BASE_RESOLUTION.
 BASE_RESOLUTION = 800
-#: Below this β the grid spacing is tied to β: Δτ = β / ``STEPS_PER_BETA``.
-STEPS_PER_BETA = 10.0
+#: Below that β the grid spacing is tied to β: Δτ = β / ``STEPS_PER_BETA``, which
+#: keeps the grid atom at ε = 1/ξ, ≈ 0.2 √(Δτ/β), below 0.6 % (README).
+STEPS_PER_BETA = 1600.0
 #: Target coarse resolution of the refined scheme (grid points per unit τ).
 COARSE_RESOLUTION = 20
-#: Probability per coarse cell that the refined scheme skips a change of w.
+#: Probability per entered node that the refined scheme skips a change of w.
 REFINEMENT_TOLERANCE = 1e-10
 #: Normal variates per chunk of samples (bounds the memory of one chunk: 16 MiB).
 _CHUNK_NORMALS = 1 << 21
@@ -123,10 +127,11 @@ class GridSpec:
 def default_resolution(gamma, beta) -> int:
     """Grid resolution (points per unit τ) that :func:`sample_exact` uses by default.
 
-    ``BASE_RESOLUTION`` points per unit τ for β ≥ 0.0125, and Δτ = β/10 below,
-    rounded up to a multiple of p s (so that every memory shift is on the
-    grid). The bias of ⟨ε⟩ this gives is measured in ``benchmarks/`` and
-    documented in the README.
+    ``BASE_RESOLUTION`` (800) points per unit τ for β ≥ 2, and Δτ = β/1600
+    below (``STEPS_PER_BETA``), rounded up to a multiple of p s (so that every
+    memory shift is on the grid). The bias of ⟨ε⟩ this gives (≲ 6e-4) and the
+    grid atom at ε = 1/ξ (< 0.6 %) are measured in ``benchmarks/`` and the tests
+    and documented in the README.
     """
     ratio = parse_gamma(gamma)
     beta = _check_beta(beta)
@@ -399,10 +404,11 @@ def sample_exact(gamma, beta, n, *, seed, resolution=None, beta_long=None, threa
     threads : int, optional
         Worker threads (default ``numba.get_num_threads()``).
     scheme : {"refined", "grid"}
-        ``"refined"`` (default) solves on a coarse grid and refines to
-        ``resolution`` only in cells where w can change
-        (:mod:`.refinement`); it returns the fine-grid solution of its fine
-        path, sample by sample, except with probability ≤ 1e-10 per cell.
+        ``"refined"`` (default) solves on a coarse grid and refines it, as a
+        tree of Brownian-bridge splits down to ``resolution``, only where w
+        can change (:mod:`.refinement`); it returns the fine-grid solution of
+        its fine path, sample by sample, except with probability ≤ 1e-10 per
+        node entered.
         ``"grid"`` evaluates every fine step (and is what
         :func:`collision_trajectory` shows). The two draw their noise
         differently, so the same seed gives different (equally distributed)

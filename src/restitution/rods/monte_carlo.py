@@ -63,7 +63,9 @@ def pbeta_histograms(gamma, betas, n, *, seeds, bins, resolution=None, threads=N
     bins : int
         Histogram bins on [ξ, 1/ξ] (eq. 2.43), uniform in ε.
     resolution : int, optional
-        Grid points per unit τ; default :func:`default_resolution` per β.
+        Grid points per unit τ, at least: where :func:`default_resolution` asks
+        for a finer grid (β < 2, where Δτ = β/1600 keeps the grid atom at
+        ε = 1/ξ below 0.6 %) that is used. Default: :func:`default_resolution`.
     threads : int, optional
         Worker threads for :func:`sample_exact`.
     log : callable, optional
@@ -88,7 +90,9 @@ def pbeta_histograms(gamma, betas, n, *, seeds, bins, resolution=None, threads=N
     rows = []
     used = []
     for i, (beta, seed) in enumerate(zip(betas, seeds, strict=True)):
-        res = default_resolution(ratio, beta) if resolution is None else resolution
+        res = default_resolution(ratio, beta)
+        if resolution is not None:
+            res = max(int(resolution), res)
         eps = sample_exact(ratio, beta, n, seed=seed, resolution=res, threads=threads)
         rows.append(summarize_samples(eps, edges))
         used.append(res)
