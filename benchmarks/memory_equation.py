@@ -5,8 +5,10 @@ Usage (from the repository root)::
     python benchmarks/memory_equation.py [--config config/config.yaml] [--out benchmarks/out]
 
 Reads ``pbeta.benchmark`` from the config, writes ``<out>/memory_equation.nc``
-and prints a table. The workflow target ``results/<run>/benchmarks/exact.nc``
-runs the same function (rule ``pbeta_bench_exact``).
+(bias of ⟨ε⟩ against cost) and ``<out>/memory_equation_small_beta.nc`` (the grid
+atom at small β against cost) and prints both tables. The workflow targets
+``results/<run>/benchmarks/exact.nc`` and ``exact_small_beta.nc`` run the same
+functions (rules ``pbeta_bench_exact``, ``pbeta_bench_small_beta``).
 """
 
 import argparse
@@ -18,7 +20,7 @@ import yaml
 
 from restitution.config import check_config
 from restitution.io import write_dataset
-from restitution.rods.benchmark import benchmark_exact
+from restitution.rods.benchmark import benchmark_exact, benchmark_small_beta
 from restitution.seeds import job_seed_sequence
 
 
@@ -39,6 +41,18 @@ def main(argv=None):
                          log=lambda m: print(m, file=sys.stderr))  # fmt: skip
     path = write_dataset(ds, Path(args.out) / "memory_equation.nc", config=bench, seed=seeds)
     table = ds[["bias_mean_epsilon", "stderr_bias_mean_epsilon", "samples_per_second"]]
+    print(table.to_dataframe().to_string(float_format=lambda x: f"{x:.3g}"))
+    print(f"written {path}")
+    small = bench["small_beta"]
+    seeds = [job_seed_sequence(config["base_seed"], "pbeta_bench_small_beta", repr(float(b)))
+             for b in small["betas"]]  # fmt: skip
+    ds = benchmark_small_beta(small["gamma"], small["betas"], small["steps_per_beta"],
+                              samples=small["samples"], seeds=seeds,
+                              log=lambda m: print(m, file=sys.stderr))  # fmt: skip
+    path = write_dataset(ds, Path(args.out) / "memory_equation_small_beta.nc", config=small,
+                         seed=seeds)  # fmt: skip
+    table = ds[["resolution", "atom", "ks_uniform", "samples_per_second",
+                "samples_per_second_grid"]]  # fmt: skip
     print(table.to_dataframe().to_string(float_format=lambda x: f"{x:.3g}"))
     print(f"written {path}")
 

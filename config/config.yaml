@@ -22,6 +22,9 @@ pbeta:
     samples: 2000
     sampler_samples: 20000
     reference_resolution: 16000
+    # Where the noise is large: the grid atom at 1/xi against cost, delta tau = beta/steps.
+    small_beta: {gamma: "1/2", betas: [0.1, 0.01, 0.001], steps_per_beta: [25, 100, 400, 1600, 6400],
+                 samples: 4000}
 
 gas:
   # Ch. 3: N rods on a ring, types alternating (length ratio gamma, masses 1+gamma, 1+1/gamma).

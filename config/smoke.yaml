@@ -18,6 +18,7 @@ pbeta:
     samples: 20
     sampler_samples: 300
     reference_resolution: 800
+    small_beta: {gamma: "1/2", betas: [0.01], steps_per_beta: [100, 400], samples: 200}
 
 gas:
   gamma: "4/5"

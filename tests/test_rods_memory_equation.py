@@ -260,6 +260,27 @@ def test_refined_scheme_is_the_fine_grid_solution(gamma, beta, beta_long, resolu
         assert refined[i] == fine, i
 
 
+def test_refined_scheme_grows_its_list_of_changes():
+    """A collision that overflows the work arrays' list of changes of w is solved again
+    with a longer list: the same ε, bit for bit, as with room from the start."""
+    from restitution.rods import refinement
+    from restitution.rods.memory_equation import _RefinedSolver, _setup
+
+    grid, sd_short, sd_long = _setup("4/5", 30.0, None, 400)
+    solver = _RefinedSolver(grid, sd_short, sd_long)
+    z_short, z_long, u, keys = solver.draw(np.random.default_rng(5), 20)
+    c = solver.coarse
+    args = (z_short, z_long, u, keys, sd_short, sd_long, grid.step, solver.factor,
+            float(grid.ratio.period), solver.crit, solver.bridge_factor)  # fmt: skip
+    roomy = refinement._work_arrays(c.n_short, c.n_long, solver.factor)
+    tight = refinement._work_arrays(c.n_short, c.n_long, solver.factor, capacity=4)
+    eps, visited, _ = refinement.solve_batch(*args, roomy)
+    eps_tight, visited_tight, grown = refinement.solve_batch(*args, tight)
+    assert np.array_equal(eps, eps_tight)
+    assert np.array_equal(visited, visited_tight)
+    assert grown[-1].shape[0] > 4  # it did overflow (w changes at ~700 points here)
+
+
 def test_counter_normal_is_standard_normal():
     import numba
 

@@ -25,13 +25,16 @@ def test_samples_outside_range_are_an_error_not_clipped():
         summarize_samples(np.array([0.5, 9.0]), np.linspace(0.125, 8, 5))
 
 
+_SMALL = {"gamma": "1/2", "betas": [0.01], "steps_per_beta": [100], "samples": 5}
+
+
 def _config(**pbeta):
     base = {
         "gammas": ["4/5", "1"], "beta": {"min": 0.1, "max": 100.0, "count": 4},
         "samples_per_beta": 10, "resolution": None, "bins": 10, "stability_grid": 3,
         "trajectory": {"gamma": "1/2", "beta": 1.0, "resolution": 200},
         "benchmark": {"gamma": "4/5", "betas": [1.0], "resolutions": [40, 200],
-                      "samples": 5, "reference_resolution": 800},
+                      "samples": 5, "reference_resolution": 800, "small_beta": _SMALL},
     }  # fmt: skip
     base.update(pbeta)
     return {"run_name": "t", "base_seed": 1, "pbeta": base}
@@ -46,8 +49,12 @@ def _config(**pbeta):
         ({"resolution": 30}, "pbeta.resolution"),
         ({"benchmark": {"gamma": "4/5", "betas": [1.0], "resolutions": [60],
                         "samples": 5, "reference_resolution": 800,
-                      "sampler_samples": 100}},
+                      "sampler_samples": 100, "small_beta": _SMALL}},
          "pbeta.benchmark.resolutions[0]"),
+        ({"benchmark": {"gamma": "4/5", "betas": [1.0], "resolutions": [40],
+                        "samples": 5, "reference_resolution": 800, "sampler_samples": 100,
+                        "small_beta": _SMALL | {"gamma": "1"}}},
+         "pbeta.benchmark.small_beta.gamma"),
     ],
 )  # fmt: skip
 def test_config_errors_name_the_key(change, key):

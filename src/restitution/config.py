@@ -120,3 +120,7 @@ def _check_pbeta(pbeta: Mapping[str, Any]) -> None:
         if ref % res or res >= ref:
             _fail(key, f"{res} must divide reference_resolution = {ref} and be smaller "
                        "(the coarse noise is aggregated from the reference noise)")  # fmt: skip
+    small = bench["small_beta"]
+    ratio = _gamma("pbeta.benchmark.small_beta.gamma", small["gamma"])
+    if ratio.p == ratio.s:
+        _fail("pbeta.benchmark.small_beta.gamma", "gamma = 1 has no grid atom to measure")

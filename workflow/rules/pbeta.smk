@@ -60,6 +60,20 @@ rule pbeta_bench_exact:
         "../scripts/pbeta_bench_exact.py"
 
 
+rule pbeta_bench_small_beta:
+    """Cost (samples/s per core) against the grid atom at 1/xi where the noise is large."""
+    output:
+        f"{RESULTS}/benchmarks/exact_small_beta.nc",
+    log:
+        f"{RESULTS}/logs/pbeta_bench_small_beta.log",
+    threads: 1  # measures single-core throughput
+    resources:
+        mem_mb=2000,
+        runtime=30,
+    script:
+        "../scripts/pbeta_bench_small_beta.py"
+
+
 rule fig_2_1:
     input:
         f"{RESULTS}/pbeta/trajectory.nc",
@@ -93,6 +107,7 @@ rule fig_2_2a:
 rule fig_bench_exact:
     input:
         f"{RESULTS}/benchmarks/exact.nc",
+        f"{RESULTS}/benchmarks/exact_small_beta.nc",
     output:
         report(
             figure_pair("bench_exact")[0],

@@ -96,7 +96,8 @@ properties:
         type: object
         description: Cost and discretisation error of the memory-equation solver.
         additionalProperties: false
-        required: [gamma, betas, resolutions, samples, reference_resolution, sampler_samples]
+        required: [gamma, betas, resolutions, samples, reference_resolution, sampler_samples,
+                   small_beta]
         properties:
           gamma:
             type: string
@@ -130,6 +131,36 @@ properties:
             type: integer
             minimum: 1
             description: Resolution of the reference solution the errors are measured against.
+          small_beta:
+            type: object
+            description: >
+              Cost against the grid atom at epsilon = 1/xi where the noise is large
+              (beta -> 0), on grids delta tau = beta / steps_per_beta.
+            additionalProperties: false
+            required: [gamma, betas, steps_per_beta, samples]
+            properties:
+              gamma:
+                type: string
+                pattern: "^[0-9]+(/[0-9]+)?$"
+                description: Length ratio p/s (1/2 reaches the beta -> 0 limit soonest).
+              betas:
+                type: array
+                minItems: 1
+                items:
+                  type: number
+                  exclusiveMinimum: 0
+                description: beta values.
+              steps_per_beta:
+                type: array
+                minItems: 1
+                items:
+                  type: number
+                  minimum: 1
+                description: beta / delta tau of each grid.
+              samples:
+                type: integer
+                minimum: 1
+                description: Collisions per (beta, grid) point.
   gas:
     type: object
     description: "Ch. 3: the one-dimensional granular gas of vibrating rods on a ring."

@@ -1,4 +1,4 @@
-"""Cost against accuracy of the memory-equation solver."""
+"""Cost against accuracy of the memory-equation solver (bias of <eps>; atom at small beta)."""
 
 import matplotlib
 
@@ -9,7 +9,8 @@ import numpy as np  # noqa: E402
 from restitution.io import read_dataset, save_figure  # noqa: E402
 
 ds = read_dataset(snakemake.input[0])  # noqa: F821
-fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(10, 4), layout="constrained")
+small = read_dataset(snakemake.input[1])  # noqa: F821
+fig, (ax1, ax2, ax3) = plt.subplots(1, 3, figsize=(14, 4), layout="constrained")
 for b, beta in enumerate(ds.beta.values):
     bias = np.abs(ds.bias_mean_epsilon[b].values)
     err = ds.stderr_bias_mean_epsilon[b].values
@@ -28,6 +29,28 @@ ax1.set_xlabel("collisions per second (one core); solid: refined, dashed: plain 
 ax1.set_ylabel(r"$|\langle\epsilon\rangle_r-\langle\epsilon\rangle_{ref}|$")
 ax1.legend(fontsize=8, frameon=False)
 ax2.set_xlabel(r"resolution $r$ [grid points per unit $\tau$]")
-ax2.set_title(f"reference r = {ds.attrs['reference_resolution']}", fontsize=9)
-fig.suptitle(rf"memory-equation solver, $\gamma={ds.attrs['gamma']}$: cost vs bias")
+ax2.set_title(rf"$\gamma={ds.attrs['gamma']}$, reference r = {ds.attrs['reference_resolution']}",
+              fontsize=9)  # fmt: skip
+
+# Small beta: the grid atom at 1/xi, ~0.2 sqrt(dtau/beta), against cost.
+n = small.attrs["samples"]
+for b, beta in enumerate(small.beta.values):
+    atom = small.atom[b].values
+    err = np.sqrt(np.maximum(atom, 1 / n) * (1 - atom) / n)
+    rate = small.samples_per_second[b].values
+    line = ax3.errorbar(rate, np.maximum(atom, 0.5 / n), yerr=err, marker="o", ms=3, capsize=2,
+                        label=rf"$\beta={beta:g}$")  # fmt: skip
+    ax3.plot(small.samples_per_second_grid[b], np.maximum(atom, 0.5 / n), ls="--", marker=".",
+             ms=3, lw=0.8, color=line[0].get_color())  # fmt: skip
+    for k, st in enumerate(small.steps_per_beta.values):
+        ax3.annotate(f"{st:g}", (rate[k], max(atom[k], 0.5 / n)), fontsize=6,
+                     textcoords="offset points", xytext=(3, 3))  # fmt: skip
+ax3.set_xscale("log")
+ax3.set_yscale("log")
+ax3.axhline(0.01, color="k", lw=0.6, ls="--")
+ax3.set_xlabel(r"collisions per second (one core); labels: $\beta/\Delta\tau$")
+ax3.set_ylabel(r"grid atom: fraction of samples at $\epsilon = 1/\xi$")
+ax3.set_title(rf"$\gamma={small.attrs['gamma']}$, small $\beta$ ({n} samples)", fontsize=9)
+ax3.legend(fontsize=8, frameon=False)
+fig.suptitle("memory-equation solver: cost vs error")
 save_figure(fig, snakemake.output[0])  # noqa: F821

@@ -18,12 +18,13 @@ import time
 
 import numpy as np
 import xarray as xr
+from scipy import stats
 
 from .analytic import keywords
 from .memory_equation import _draw_noise, grid_spec, sample_exact, solve_from_noise
 from .ratios import parse_gamma
 
-__all__ = ["aggregate_noise", "benchmark_exact", "benchmark_samplers"]
+__all__ = ["aggregate_noise", "benchmark_exact", "benchmark_samplers", "benchmark_small_beta"]
 
 
 def aggregate_noise(z, factor):
@@ -154,6 +155,97 @@ def benchmark_exact(gamma, betas, resolutions, *, samples, reference_resolution,
             "gamma": str(ratio),
             "reference_resolution": int(reference_resolution),
             "samples": int(samples),
+        },
+    )  # fmt: skip
+
+
+def benchmark_small_beta(gamma, betas, steps_per_beta, *, samples, seeds, max_grid=200_000,
+                         log=None):  # fmt: skip
+    """Cost against the grid's error where the noise is large (β → 0, App. A.4).
+
+    There the error that matters is the grid atom at ε = 1/ξ (a start at the
+    grid maximum of the period leaves a zero plateau), of mass ≈ 0.2 √(Δτ/β),
+    so the grid is set by Δτ = β / ``steps_per_beta``. Per (β, steps): the atom's
+    mass, the KS distance to the uniform law on [ξ, 1/ξ] (the β → 0 limit),
+    ⟨ε⟩, and collisions per second on one thread for the refined scheme and,
+    up to ``max_grid`` points per unit τ, the plain grid.
+
+    Parameters
+    ----------
+    gamma : str, Fraction or (int, int)
+        Length ratio p/s.
+    betas, steps_per_beta : sequence of float
+        β values and Δτ/β ratios (inverse).
+    samples : int
+        Collisions per point.
+    seeds : sequence of int or SeedSequence
+        One per β (the same noise stream for every grid of that β).
+
+    Returns
+    -------
+    xarray.Dataset
+    """
+    ratio = parse_gamma(gamma)
+    betas = np.asarray(betas, dtype=float)
+    steps = np.asarray(steps_per_beta, dtype=float)
+    unit = ratio.p * ratio.s
+    lo, hi = ratio.xi, 1.0 / ratio.xi
+    uniform = stats.uniform(loc=lo, scale=hi - lo).cdf
+    shape = (betas.size, steps.size)
+    res, atom, ks, mean, mean_se = (np.empty(shape, dtype=np.int64), np.empty(shape),
+                                    np.empty(shape), np.empty(shape), np.empty(shape))  # fmt: skip
+    rate, rate_grid = np.empty(shape), np.full(shape, np.nan)
+    sample_exact(ratio, 1.0, 2, seed=0, threads=1)  # compile / load the kernels first
+    for b, (beta, seed) in enumerate(zip(betas, seeds, strict=True)):
+        for k, st in enumerate(steps):
+            r = int(unit * np.ceil(st / beta / unit))
+            t0 = time.perf_counter()
+            eps = sample_exact(ratio, beta, samples, seed=seed, resolution=r, threads=1)
+            elapsed = time.perf_counter() - t0
+            res[b, k] = r
+            atom[b, k] = np.mean(eps >= hi - 1e-12)
+            ks[b, k] = stats.kstest(eps, uniform).statistic
+            mean[b, k] = eps.mean()
+            mean_se[b, k] = eps.std(ddof=1) / np.sqrt(eps.size)
+            # The run itself is the timing when it is long enough (compiled before the loop).
+            rate[b, k] = samples / elapsed
+            if elapsed < 0.3:
+                rate[b, k] = _throughput(ratio, beta, r, seed=seed, scheme="refined")
+            if r <= max_grid:
+                rate_grid[b, k] = _throughput(ratio, beta, r, seed=seed, scheme="grid",
+                                              min_samples=4)  # fmt: skip
+            if log is not None:
+                log(f"beta={beta:.4g} dtau/beta=1/{st:g} (r={r}): atom {atom[b, k]:.4f}, "
+                    f"KS {ks[b, k]:.4f}, {rate[b, k]:.3g}/s")  # fmt: skip
+    dims = ("beta", "steps_per_beta")
+    return xr.Dataset(
+        {
+            "resolution": (dims, res, {"units": "1/tau", "long_name":
+                "grid points per unit dimensionless time, ceil(steps_per_beta / beta)"}),
+            "atom": (dims, atom, {"units": "1", "long_name":
+                "fraction of samples at epsilon = 1/xi (the grid atom)"}),
+            "ks_uniform": (dims, ks, {"units": "1", "long_name":
+                "Kolmogorov-Smirnov distance to the uniform law on [xi, 1/xi] (beta -> 0)"}),
+            "mean_epsilon": (dims, mean, {"units": "1", "long_name": "<epsilon>"}),
+            "stderr_mean_epsilon": (dims, mean_se, {"units": "1", "long_name":
+                "standard error of mean_epsilon"}),
+            "samples_per_second": (dims, rate, {"units": "1/s", "long_name":
+                "collisions per second on one thread, refined scheme (default), noise included"}),
+            "samples_per_second_grid": (dims, rate_grid, {"units": "1/s", "long_name":
+                "collisions per second on one thread, plain grid (NaN: not measured, "
+                "resolution above max_grid)"}),
+        },
+        coords={
+            "beta": ("beta", betas, {"units": "1", "long_name": "beta = E_tr / T_B"}),
+            "steps_per_beta": ("steps_per_beta", steps, {"units": "1", "long_name":
+                "beta / delta tau"}),
+        },
+        attrs={
+            "title": f"grid atom and cost of the memory-equation solver at small beta, "
+                     f"gamma = {ratio}",
+            "gamma": str(ratio),
+            "samples": int(samples),
+            "max_grid": int(max_grid),
         },
     )  # fmt: skip
 

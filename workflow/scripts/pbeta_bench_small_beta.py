@@ -1,0 +1,22 @@
+"""Rule pbeta_bench_small_beta: cost against the grid atom of the solver at small beta."""
+
+from restitution.io import write_dataset
+from restitution.rods.benchmark import benchmark_small_beta
+from restitution.seeds import job_seed_sequence
+from restitution.workflow_support import setup_script
+
+log = setup_script(snakemake)  # noqa: F821
+config = snakemake.config  # noqa: F821
+bench = config["pbeta"]["benchmark"]["small_beta"]
+seeds = [job_seed_sequence(config["base_seed"], "pbeta_bench_small_beta", repr(float(b)))
+         for b in bench["betas"]]  # fmt: skip
+ds = benchmark_small_beta(
+    bench["gamma"],
+    bench["betas"],
+    bench["steps_per_beta"],
+    samples=bench["samples"],
+    seeds=seeds,
+    log=log.info,
+)
+write_dataset(ds, snakemake.output[0], config=bench, seed=seeds,  # noqa: F821
+              workflow_rule="pbeta_bench_small_beta")  # fmt: skip
