@@ -114,8 +114,9 @@ def test_high_temperature_limit_uniform_default_resolution():
     ``sample_exact(..., resolution=None)`` pass a KS test against the uniform law on
     [ξ, 1/ξ] (p > 1e-3), for γ = 1/2 (p + s = 3, where App. A.4's limit is reached).
 
-    The default grid (Δτ = β/1600, r = 1.6e6, ~0.6 s here) keeps the atom at ε = 1/ξ
-    below 1 %; the old default, Δτ = β/10, left 7 % there and failed (KS 0.072).
+    The default grid (Δτ = β/1600, r = 1.6e6, ~1 s here) keeps the atom at ε = 1/ξ
+    below 1 % (0.8 % for this seed; KS 0.016, p = 0.27); the old default, Δτ = β/10,
+    left 7 % there and failed (KS 0.072).
     """
     eps = sample_exact("1/2", 1e-3, 4000, seed=21)
     assert stats.kstest(eps, stats.uniform(loc=0.5, scale=1.5).cdf).pvalue > 1e-3
@@ -138,8 +139,9 @@ def test_high_temperature_limit_is_slow_for_four_fifths():
 
 
 def test_default_resolution_bounds_the_grid_atom():
-    """Δτ = β/1600 below β = 2: the atom at ε = 1/ξ, ≈ 0.2 √(Δτ/β) = 0.5 %, stays below
-    1 % where the noise is large (γ = 1/2, β = 0.01; 10⁴ samples, counting error 0.07 %)."""
+    """Δτ = β/1600 below β = 2: the atom at ε = 1/ξ, ≈ 0.2 √(Δτ/β) = 0.5 % (measured
+    0.43 %), stays below 1 % where the noise is large (γ = 1/2, β = 0.01; 10⁴ samples,
+    counting error 0.07 %)."""
     from restitution.rods import default_resolution
 
     assert default_resolution("1/2", 0.01) == 160_000

@@ -39,7 +39,7 @@ README). As β → 0 the path rises by p + s within a time ~(p + s)²β around t
 maximum of q; when the chosen start is the grid maximum itself the plateau of
 w is zero and ε = 1/ξ exactly, an artefact of mass ≈ 0.2 √(Δτ/β) (measured
 for γ = 1/2 from β = 0.1 to 1e-3). :func:`default_resolution` therefore ties
-Δτ to β at small β: Δτ = β/1600, an atom below 0.6 %.
+Δτ to β at small β: Δτ = β/1600, an atom of 0.2–0.8 % (below 1 %, tested).
 
 Cost. :func:`sample_exact` uses by default the refined scheme of
 :mod:`.refinement`: a coarse grid (about 20 points per unit τ) whose cells are
@@ -77,7 +77,7 @@ __all__ = [
 #: Resolution (grid points per unit τ) used at β ≥ STEPS_PER_BETA / BASE_RESOLUTION.
 BASE_RESOLUTION = 800
 #: Below that β the grid spacing is tied to β: Δτ = β / ``STEPS_PER_BETA``, which
-#: keeps the grid atom at ε = 1/ξ, ≈ 0.2 √(Δτ/β), below 0.6 % (README).
+#: keeps the grid atom at ε = 1/ξ, ≈ 0.2 √(Δτ/β), below 1 % (README, tests).
 STEPS_PER_BETA = 1600.0
 #: Target coarse resolution of the refined scheme (grid points per unit τ).
 COARSE_RESOLUTION = 20
@@ -130,7 +130,7 @@ def default_resolution(gamma, beta) -> int:
     ``BASE_RESOLUTION`` (800) points per unit τ for β ≥ 2, and Δτ = β/1600
     below (``STEPS_PER_BETA``), rounded up to a multiple of p s (so that every
     memory shift is on the grid). The bias of ⟨ε⟩ this gives (≲ 6e-4) and the
-    grid atom at ε = 1/ξ (< 0.6 %) are measured in ``benchmarks/`` and the tests
+    grid atom at ε = 1/ξ (< 1 %) are measured in ``benchmarks/`` and the tests
     and documented in the README.
     """
     ratio = parse_gamma(gamma)

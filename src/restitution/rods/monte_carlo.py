@@ -65,7 +65,7 @@ def pbeta_histograms(gamma, betas, n, *, seeds, bins, resolution=None, threads=N
     resolution : int, optional
         Grid points per unit τ, at least: where :func:`default_resolution` asks
         for a finer grid (β < 2, where Δτ = β/1600 keeps the grid atom at
-        ε = 1/ξ below 0.6 %) that is used. Default: :func:`default_resolution`.
+        ε = 1/ξ below 1 %) that is used. Default: :func:`default_resolution`.
     threads : int, optional
         Worker threads for :func:`sample_exact`.
     log : callable, optional
