@@ -442,42 +442,19 @@ def _solve_refined(zc_short, zc_long, u, key, sd_short, sd_long, fine_step, m, p
                     continue
             n = hi - lo
             if n <= LEAF:
-                # Before the first memory term (window time < Γ₁) eq. (2.18) is a running
-                # maximum of g: visited here directly, the hot path at large β.
-                direct = sweep == _WINDOW and t0 + hi < shift1 and t0 + hi < shift2
-                # A right child's left end waits in the buffer; it must come first.
-                pending = direct and n_points == 1
-                if pending:
-                    n_points = 0
                 y1 = y1_lo
                 y2 = y2_lo
-                for j in range(0 if pending else 1, n):
+                for j in range(1, n):
                     o = lo + j
-                    if j > 0:
-                        z1 = counter_normal(base1 + np.uint64(o) * _SPREAD)
-                        z2 = counter_normal(base2 + np.uint64(o) * _SPREAD)
-                        y1 = _leaf_value(y1, y1_hi, factor[n, 0, j], factor[n, 1, j], sd_short, z1)
-                        y2 = _leaf_value(y2, y2_hi, factor[n, 0, j], factor[n, 1, j], sd_long, z2)
-                    if j == 0 or (first < o and o <= last):
-                        if direct:
-                            visited += 1
-                            h = (((origin + o) * fine_step + y1 + y2) - f0) + wrap
-                            if h > w:
-                                w = h
-                                if n_change + 1 == change_t.shape[0]:
-                                    overflow = True
-                                    break
-                                change_t[n_change] = t0 + o
-                                change_w[n_change] = h
-                                n_change += 1
-                                change_t[n_change] = _END
-                        else:
-                            point_i[n_points] = o
-                            point_x[n_points, 0] = y1
-                            point_x[n_points, 1] = y2
-                            n_points += 1
-                if overflow:
-                    break
+                    z1 = counter_normal(base1 + np.uint64(o) * _SPREAD)
+                    z2 = counter_normal(base2 + np.uint64(o) * _SPREAD)
+                    y1 = _leaf_value(y1, y1_hi, factor[n, 0, j], factor[n, 1, j], sd_short, z1)
+                    y2 = _leaf_value(y2, y2_hi, factor[n, 0, j], factor[n, 1, j], sd_long, z2)
+                    if first < o and o <= last:
+                        point_i[n_points] = o
+                        point_x[n_points, 0] = y1
+                        point_x[n_points, 1] = y2
+                        n_points += 1
                 continue
             k = (lo + hi) >> 1
             y1_k = _split_value(y1_lo, y1_hi, lo, k, hi, sd_short,
