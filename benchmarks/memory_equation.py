@@ -21,7 +21,7 @@ import yaml
 from restitution.config import check_config
 from restitution.io import write_dataset
 from restitution.rods.benchmark import benchmark_exact, benchmark_small_beta
-from restitution.seeds import job_seed_sequence
+from restitution.seeds import seed_sequences_per_beta
 
 
 def main(argv=None):
@@ -33,8 +33,7 @@ def main(argv=None):
     check_config(config)
     numba.set_num_threads(1)
     bench = config["pbeta"]["benchmark"]
-    seeds = [job_seed_sequence(config["base_seed"], "pbeta_bench_exact", repr(float(b)))
-             for b in bench["betas"]]  # fmt: skip
+    seeds = seed_sequences_per_beta(config["base_seed"], bench["betas"], "pbeta_bench_exact")
     ds = benchmark_exact(bench["gamma"], bench["betas"], bench["resolutions"],
                          samples=bench["samples"],
                          reference_resolution=bench["reference_resolution"], seeds=seeds,
@@ -44,8 +43,7 @@ def main(argv=None):
     print(table.to_dataframe().to_string(float_format=lambda x: f"{x:.3g}"))
     print(f"written {path}")
     small = bench["small_beta"]
-    seeds = [job_seed_sequence(config["base_seed"], "pbeta_bench_small_beta", repr(float(b)))
-             for b in small["betas"]]  # fmt: skip
+    seeds = seed_sequences_per_beta(config["base_seed"], small["betas"], "pbeta_bench_small_beta")
     ds = benchmark_small_beta(small["gamma"], small["betas"], small["steps_per_beta"],
                               samples=small["samples"], seeds=seeds,
                               log=lambda m: print(m, file=sys.stderr))  # fmt: skip

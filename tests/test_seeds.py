@@ -83,3 +83,17 @@ def test_bad_base_seed_is_refused(base_seed):
         job_seed_sequence(base_seed, "a")
     with pytest.raises(ValueError, match="base_seed"):
         rng_for(base_seed, "a")
+
+
+def test_seed_sequences_per_beta_keyed_by_value():
+    """One stream per β, keyed by its value: inserting a β into a sweep leaves the other
+    streams (and so their numbers) unchanged, and no two β share a stream."""
+    from restitution.seeds import seed_sequences_per_beta
+
+    three = seed_sequences_per_beta(7, [0.1, 1.0, 10.0], "pbeta_mc", "4/5")
+    four = seed_sequences_per_beta(7, [0.1, 0.5, 1.0, 10.0], "pbeta_mc", "4/5")
+    draws3 = [np.random.default_rng(s).random() for s in three]
+    draws4 = [np.random.default_rng(s).random() for s in four]
+    assert draws3 == [draws4[0], draws4[2], draws4[3]]
+    assert len(set(draws4)) == 4
+    assert three[1].spawn_key == job_seed_sequence(7, "pbeta_mc", "4/5", "1.0").spawn_key

@@ -21,7 +21,7 @@ from typing import Any
 
 import numpy as np
 
-__all__ = ["job_seed_sequence", "rng_for", "spawn_key_for"]
+__all__ = ["job_seed_sequence", "rng_for", "seed_sequences_per_beta", "spawn_key_for"]
 
 # 64 bits per key part: collisions between distinct job names are out of reach
 # (~2^-32 for 2^16 jobs) and the spawn_key stays short in the provenance attrs.
@@ -119,3 +119,12 @@ def rng_for(base_seed: int, *key: Any) -> np.random.Generator:
         ``Generator(PCG64(job_seed_sequence(base_seed, *key)))``.
     """
     return np.random.Generator(np.random.PCG64(job_seed_sequence(base_seed, *key)))
+
+
+def seed_sequences_per_beta(base_seed: int, betas, *key: Any) -> list[np.random.SeedSequence]:
+    """One independent stream per β: ``job_seed_sequence(base_seed, *key, repr(float(β)))``.
+
+    Keyed by the value of β (not its position), so adding a β to a sweep leaves
+    the streams of the others unchanged.
+    """
+    return [job_seed_sequence(base_seed, *key, repr(float(b))) for b in betas]

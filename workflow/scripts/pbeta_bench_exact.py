@@ -2,14 +2,13 @@
 
 from restitution.io import write_dataset
 from restitution.rods.benchmark import benchmark_exact
-from restitution.seeds import job_seed_sequence
+from restitution.seeds import seed_sequences_per_beta
 from restitution.workflow_support import setup_script
 
 log = setup_script(snakemake)  # noqa: F821
 config = snakemake.config  # noqa: F821
 bench = config["pbeta"]["benchmark"]
-seeds = [job_seed_sequence(config["base_seed"], "pbeta_bench_exact", repr(float(b)))
-         for b in bench["betas"]]  # fmt: skip
+seeds = seed_sequences_per_beta(config["base_seed"], bench["betas"], "pbeta_bench_exact")
 ds = benchmark_exact(
     bench["gamma"],
     bench["betas"],

@@ -3,7 +3,7 @@
 from restitution.config import beta_grid
 from restitution.io import write_dataset
 from restitution.rods.monte_carlo import pbeta_histograms
-from restitution.seeds import job_seed_sequence
+from restitution.seeds import seed_sequences_per_beta
 from restitution.workflow_support import setup_script
 
 log = setup_script(snakemake)  # noqa: F821 (injected by Snakemake)
@@ -12,7 +12,7 @@ pbeta = config["pbeta"]
 gamma = snakemake.params.gamma  # noqa: F821
 betas = beta_grid(pbeta["beta"])
 # One stream per (gamma, beta), keyed by value: adding a beta leaves the others unchanged.
-seeds = [job_seed_sequence(config["base_seed"], "pbeta_mc", gamma, repr(float(b))) for b in betas]
+seeds = seed_sequences_per_beta(config["base_seed"], betas, "pbeta_mc", gamma)
 ds = pbeta_histograms(
     gamma,
     betas,
