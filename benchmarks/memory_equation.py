@@ -37,10 +37,16 @@ def main(argv=None):
     ds = benchmark_exact(bench["gamma"], bench["betas"], bench["resolutions"],
                          samples=bench["samples"],
                          reference_resolution=bench["reference_resolution"], seeds=seeds,
+                         target_bias=bench["target_bias"],
                          log=lambda m: print(m, file=sys.stderr))  # fmt: skip
     path = write_dataset(ds, Path(args.out) / "memory_equation.nc", config=bench, seed=seeds)
-    table = ds[["bias_mean_epsilon", "stderr_bias_mean_epsilon", "samples_per_second"]]
+    table = ds[["bias_mean_epsilon", "stderr_bias_mean_epsilon", "continuum_bias_mean_epsilon",
+                "stderr_continuum_bias_mean_epsilon", "samples_per_second"]]  # fmt: skip
     print(table.to_dataframe().to_string(float_format=lambda x: f"{x:.3g}"))
+    per_beta = ds[["bias_coefficient_sqrt", "bias_coefficient_linear", "bias_fit_chi2",
+                   "bias_fit_dof", "reference_bias_mean_epsilon", "resolution_at_target",
+                   "samples_per_second_at_target"]]  # fmt: skip
+    print(per_beta.to_dataframe().to_string(float_format=lambda x: f"{x:.3g}"))
     print(f"written {path}")
     small = bench["small_beta"]
     seeds = seed_sequences_per_beta(config["base_seed"], small["betas"], "pbeta_bench_small_beta")

@@ -17,11 +17,14 @@ pbeta:
   trajectory: {gamma: "1/2", beta: 10.0, resolution: 2000}
   benchmark:
     gamma: "4/5"
-    betas: [0.1, 1.0, 10.0, 100.0]
-    resolutions: [40, 100, 200, 400, 800, 1600, 3200]
-    samples: 2000
+    betas: [0.1, 0.3, 1.0, 3.0, 10.0, 100.0]
+    # Paired with the reference (same noise); the bias against the continuum is fitted as
+    # a r^-1/2 + b r^-1 on r >= 200 (README). 30 000 pairs resolve ~1e-4 at beta >= 1.
+    resolutions: [40, 100, 200, 400, 600, 800, 1600, 3200]
+    samples: 30000
     sampler_samples: 20000
-    reference_resolution: 16000
+    reference_resolution: 9600
+    target_bias: 1.0e-3
     # Where the noise is large: the grid atom at 1/xi against cost, delta tau = beta/steps.
     small_beta: {gamma: "1/2", betas: [0.1, 0.01, 0.001], steps_per_beta: [25, 100, 400, 1600, 6400],
                  samples: 4000}

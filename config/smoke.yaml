@@ -14,10 +14,11 @@ pbeta:
   benchmark:
     gamma: "4/5"
     betas: [1.0]
-    resolutions: [40, 200]
+    resolutions: [40, 200, 400, 800]
     samples: 20
     sampler_samples: 300
-    reference_resolution: 800
+    reference_resolution: 1600
+    target_bias: 1.0e-3
     small_beta: {gamma: "1/2", betas: [0.01], steps_per_beta: [100, 400], samples: 200}
 
 gas:

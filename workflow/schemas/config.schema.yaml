@@ -96,8 +96,8 @@ properties:
         type: object
         description: Cost and discretisation error of the memory-equation solver.
         additionalProperties: false
-        required: [gamma, betas, resolutions, samples, reference_resolution, sampler_samples,
-                   small_beta]
+        required: [gamma, betas, resolutions, samples, reference_resolution, target_bias,
+                   sampler_samples, small_beta]
         properties:
           gamma:
             type: string
@@ -131,6 +131,12 @@ properties:
             type: integer
             minimum: 1
             description: Resolution of the reference solution the errors are measured against.
+          target_bias:
+            type: number
+            exclusiveMinimum: 0
+            description: >
+              |bias of <eps>| to reach (the issue's 1e-3); the benchmark reports the
+              coarsest resolution whose extrapolated bias (+ 2 sigma) stays below it.
           small_beta:
             type: object
             description: >

@@ -16,6 +16,7 @@ ds = benchmark_exact(
     samples=bench["samples"],
     reference_resolution=bench["reference_resolution"],
     seeds=seeds,
+    target_bias=bench["target_bias"],
     log=log.info,
 )
 write_dataset(ds, snakemake.output[0], config=bench, seed=seeds, workflow_rule="pbeta_bench_exact")  # noqa: F821

@@ -10,6 +10,15 @@ the reference resolution and aggregated to every coarser grid (the coarse
 increments of a Brownian path are sums of its fine increments), with the same
 start phase. The paired differences ε_r − ε_ref then have a small variance and
 resolve biases far below the statistical error of ⟨ε⟩ itself.
+
+The reference has a bias of its own, and it is not small: the bias of the grid
+solution is not ∝ Δτ but has a √Δτ part as well (the sub-grid maxima of h
+that the memory terms do not cancel), so :func:`extrapolate_bias` fits
+
+    ⟨ε⟩_r − ⟨ε⟩_ref = a (r^−½ − r_ref^−½) + b (r^−1 − r_ref^−1)
+
+to the paired differences and reports a r^−½ + b r^−1, the bias against the
+continuum, with its standard error.
 """
 
 from __future__ import annotations
@@ -24,7 +33,19 @@ from .analytic import keywords
 from .memory_equation import _draw_noise, grid_spec, sample_exact, solve_from_noise
 from .ratios import parse_gamma
 
-__all__ = ["aggregate_noise", "benchmark_exact", "benchmark_samplers", "benchmark_small_beta"]
+__all__ = [
+    "aggregate_noise",
+    "benchmark_exact",
+    "benchmark_samplers",
+    "benchmark_small_beta",
+    "extrapolate_bias",
+    "resolution_at_target",
+]
+
+#: The issue's accuracy target for ⟨ε⟩ (the benchmark marks where it is reached).
+TARGET_BIAS = 1e-3
+#: Coarser grids are left out of the extrapolation (higher orders of Δτ matter there).
+FIT_MIN_RESOLUTION = 200
 
 
 def aggregate_noise(z, factor):
@@ -33,6 +54,72 @@ def aggregate_noise(z, factor):
     if m % factor:
         raise ValueError(f"cannot aggregate {m} steps by {factor}")
     return z.reshape(n, m // factor, factor).sum(axis=2) / np.sqrt(factor)
+
+
+def extrapolate_bias(resolutions, bias, stderr, reference_resolution):
+    """Bias against the continuum from paired differences to a finite reference grid.
+
+    Weighted least squares of ``bias`` (⟨ε⟩_r − ⟨ε⟩_ref, standard errors
+    ``stderr``) on a (r^−½ − r_ref^−½) + b (r^−1 − r_ref^−1), the two leading
+    orders of the grid error.
+
+    Parameters
+    ----------
+    resolutions, bias, stderr : array_like, shape (n,)
+        Grid points per unit τ, paired differences to the reference and their
+        standard errors.
+    reference_resolution : int
+
+    Returns
+    -------
+    dict
+        ``a``, ``b`` and their covariance ``cov`` (2 × 2), ``chi2`` and ``dof``,
+        ``continuum`` = a r^−½ + b r^−1 at each resolution with ``continuum_stderr``,
+        and ``reference`` (the reference's own bias) with ``reference_stderr``.
+        All NaN if fewer than three resolutions with finite, positive errors.
+    """
+    r = np.asarray(resolutions, dtype=float)
+    y = np.asarray(bias, dtype=float)
+    e = np.asarray(stderr, dtype=float)
+    r_ref = float(reference_resolution)
+    design = np.stack([r**-0.5 - r_ref**-0.5, 1.0 / r - 1.0 / r_ref], axis=1)
+    basis = np.stack([r**-0.5, 1.0 / r], axis=1)
+    ok = np.isfinite(y) & np.isfinite(e) & (e > 0)
+    nan = np.full(r.shape, np.nan)
+    if ok.sum() < 3:
+        return {"a": np.nan, "b": np.nan, "cov": np.full((2, 2), np.nan), "chi2": np.nan,
+                "dof": 0, "continuum": nan, "continuum_stderr": nan, "reference": np.nan,
+                "reference_stderr": np.nan}  # fmt: skip
+    weight = 1.0 / e[ok] ** 2
+    cov = np.linalg.inv(design[ok].T @ (design[ok] * weight[:, None]))
+    coef = cov @ (design[ok].T @ (weight * y[ok]))
+    ref_basis = np.array([r_ref**-0.5, 1.0 / r_ref])
+    return {
+        "a": float(coef[0]),
+        "b": float(coef[1]),
+        "cov": cov,
+        "chi2": float(np.sum(weight * (design[ok] @ coef - y[ok]) ** 2)),
+        "dof": int(ok.sum() - 2),
+        "continuum": basis @ coef,
+        "continuum_stderr": np.sqrt(np.einsum("ij,jk,ik->i", basis, cov, basis)),
+        "reference": float(ref_basis @ coef),
+        "reference_stderr": float(np.sqrt(ref_basis @ cov @ ref_basis)),
+    }
+
+
+def resolution_at_target(resolutions, bias, stderr, target=TARGET_BIAS):
+    """Smallest resolution whose |bias| + 2 σ stays below ``target`` there and on every finer grid.
+
+    Returns the index into ``resolutions`` (sorted ascending), or −1 if none.
+    """
+    bound = np.abs(np.asarray(bias, dtype=float)) + 2.0 * np.asarray(stderr, dtype=float)
+    good = np.isfinite(bound) & (bound < target)
+    index = -1
+    for i in range(good.size - 1, -1, -1):
+        if not good[i]:
+            break
+        index = i
+    return index
 
 
 def _throughput(gamma, beta, resolution, *, seed, scheme, min_seconds=0.3, min_samples=64):
@@ -50,7 +137,8 @@ def _throughput(gamma, beta, resolution, *, seed, scheme, min_seconds=0.3, min_s
 
 
 def benchmark_exact(gamma, betas, resolutions, *, samples, reference_resolution, seeds,
-                    chunk=100, log=None):  # fmt: skip
+                    target_bias=TARGET_BIAS, fit_min_resolution=FIT_MIN_RESOLUTION, chunk=100,
+                    log=None):  # fmt: skip
     """Bias of ⟨ε⟩ and ⟨ε²⟩ against a fine reference, and samples/s per core, per (β, resolution).
 
     Parameters
@@ -67,17 +155,25 @@ def benchmark_exact(gamma, betas, resolutions, *, samples, reference_resolution,
         The fine grid the errors are measured against.
     seeds : sequence of int or SeedSequence
         One per β.
+    target_bias : float
+        |bias ⟨ε⟩| to reach (the issue's 1e-3): ``resolution_at_target`` is the
+        coarsest grid whose continuum bias (+ 2σ) stays below it there and on
+        every finer grid benchmarked.
+    fit_min_resolution : int
+        Grids at least this fine enter :func:`extrapolate_bias`.
 
     Returns
     -------
     xarray.Dataset
-        ``bias_mean_epsilon(beta, resolution)`` with its standard error,
-        ``bias_mean_epsilon_sq``, ``samples_per_second`` and the reference
-        moments.
+        ``bias_mean_epsilon(beta, resolution)`` (against the reference) with its
+        standard error, ``bias_mean_epsilon_sq``, the continuum bias
+        ``continuum_bias_mean_epsilon`` and its fit, ``samples_per_second`` (both
+        schemes), the reference moments, and ``resolution_at_target`` with the
+        refined scheme's ``samples_per_second_at_target``.
     """
     ratio = parse_gamma(gamma)
     betas = np.asarray(betas, dtype=float)
-    resolutions = np.asarray(resolutions, dtype=np.int64)
+    resolutions = np.sort(np.asarray(resolutions, dtype=np.int64))
     ref_grid = grid_spec(ratio, int(reference_resolution))
     shape = (betas.size, resolutions.size)
     bias, bias_se = np.empty(shape), np.empty(shape)
@@ -85,6 +181,12 @@ def benchmark_exact(gamma, betas, resolutions, *, samples, reference_resolution,
     rate, rate_grid = np.empty(shape), np.empty(shape)
     ref_mean, ref_mean_sq, ref_se = np.empty(betas.size), np.empty(betas.size), np.empty(betas.size)
     ref_rate = np.empty(betas.size)
+    in_fit = resolutions >= fit_min_resolution
+    continuum, continuum_se = np.full(shape, np.nan), np.full(shape, np.nan)
+    coef, coef_se = np.empty((betas.size, 2)), np.empty((betas.size, 2))
+    chi2, dof = np.empty(betas.size), np.empty(betas.size, dtype=np.int64)
+    ref_bias, ref_bias_se = np.empty(betas.size), np.empty(betas.size)
+    at_target, rate_at_target = np.full(betas.size, np.nan), np.full(betas.size, np.nan)
     for b, (beta, seed) in enumerate(zip(betas, seeds, strict=True)):
         rng = np.random.Generator(np.random.PCG64(seed))
         eps_ref = []
@@ -117,8 +219,22 @@ def benchmark_exact(gamma, betas, resolutions, *, samples, reference_resolution,
             rate_grid[b, r] = _throughput(ratio, beta, int(res), seed=seed, scheme="grid")
         ref_rate[b] = _throughput(ratio, beta, ref_grid.resolution, seed=seed, scheme="refined",
                                   min_samples=4)  # fmt: skip
+        fit = extrapolate_bias(resolutions[in_fit], bias[b, in_fit], bias_se[b, in_fit],
+                               ref_grid.resolution)  # fmt: skip
+        coef[b] = fit["a"], fit["b"]
+        coef_se[b] = np.sqrt(np.diag(fit["cov"]))
+        chi2[b], dof[b] = fit["chi2"], fit["dof"]
+        continuum[b, in_fit], continuum_se[b, in_fit] = fit["continuum"], fit["continuum_stderr"]
+        ref_bias[b], ref_bias_se[b] = fit["reference"], fit["reference_stderr"]
+        i = resolution_at_target(resolutions[in_fit], continuum[b, in_fit],
+                                 continuum_se[b, in_fit], target_bias)  # fmt: skip
+        if i >= 0:
+            at_target[b] = resolutions[in_fit][i]
+            rate_at_target[b] = rate[b, in_fit][i]
         if log is not None:
             log(f"beta={beta:.4g}: bias <eps> = {np.array2string(bias[b], precision=5)}, "
+                f"continuum a = {fit['a']:.3g}, b = {fit['b']:.3g} (chi2 {fit['chi2']:.1f}/"
+                f"{fit['dof']}), at target: r = {at_target[b]:g}, {rate_at_target[b]:.3g}/s; "
                 f"samples/s = {np.array2string(rate[b], precision=0)}")  # fmt: skip
     dims = ("beta", "resolution")
     return xr.Dataset(
@@ -144,6 +260,33 @@ def benchmark_exact(gamma, betas, resolutions, *, samples, reference_resolution,
                 "<epsilon^2> at the reference resolution"}),
             "reference_samples_per_second": (("beta",), ref_rate, {"units": "1/s", "long_name":
                 "collisions per second on one thread at the reference resolution"}),
+            "continuum_bias_mean_epsilon": (dims, continuum, {"units": "1", "long_name":
+                "bias of <epsilon> against the continuum, a r^-1/2 + b r^-1 fitted to "
+                "bias_mean_epsilon (NaN below fit_min_resolution)"}),
+            "stderr_continuum_bias_mean_epsilon": (dims, continuum_se, {"units": "1",
+                "long_name": "standard error of continuum_bias_mean_epsilon"}),
+            "bias_coefficient_sqrt": (("beta",), coef[:, 0], {"units": "1", "long_name":
+                "a: coefficient of r^-1/2 (i.e. of sqrt(delta tau)) in the bias of <epsilon>"}),
+            "stderr_bias_coefficient_sqrt": (("beta",), coef_se[:, 0], {"units": "1",
+                "long_name": "standard error of bias_coefficient_sqrt"}),
+            "bias_coefficient_linear": (("beta",), coef[:, 1], {"units": "1", "long_name":
+                "b: coefficient of r^-1 (i.e. of delta tau) in the bias of <epsilon>"}),
+            "stderr_bias_coefficient_linear": (("beta",), coef_se[:, 1], {"units": "1",
+                "long_name": "standard error of bias_coefficient_linear"}),
+            "bias_fit_chi2": (("beta",), chi2, {"units": "1", "long_name":
+                "chi^2 of the bias fit (bias_fit_dof degrees of freedom)"}),
+            "bias_fit_dof": (("beta",), dof, {"units": "1", "long_name":
+                "degrees of freedom of the bias fit"}),
+            "reference_bias_mean_epsilon": (("beta",), ref_bias, {"units": "1", "long_name":
+                "bias of <epsilon> at the reference resolution against the continuum (fit)"}),
+            "stderr_reference_bias_mean_epsilon": (("beta",), ref_bias_se, {"units": "1",
+                "long_name": "standard error of reference_bias_mean_epsilon"}),
+            "resolution_at_target": (("beta",), at_target, {"units": "1/tau", "long_name":
+                "coarsest benchmarked resolution with |continuum bias| + 2 sigma < target_bias "
+                "there and on every finer grid (NaN: none)"}),
+            "samples_per_second_at_target": (("beta",), rate_at_target, {"units": "1/s",
+                "long_name": "collisions per second on one thread, refined scheme, at "
+                "resolution_at_target"}),
         },
         coords={
             "beta": ("beta", betas, {"units": "1", "long_name": "beta = E_tr / T_B"}),
@@ -155,6 +298,8 @@ def benchmark_exact(gamma, betas, resolutions, *, samples, reference_resolution,
             "gamma": str(ratio),
             "reference_resolution": int(reference_resolution),
             "samples": int(samples),
+            "target_bias": float(target_bias),
+            "fit_min_resolution": int(fit_min_resolution),
         },
     )  # fmt: skip
 
