@@ -8,16 +8,16 @@ pbeta:
   gammas: ["4/5", "1/2", "1"]
   beta: {min: 0.1, max: 100.0, count: 16}   # log-spaced
   samples_per_beta: 100000
-  # Points per unit tau, at least. 3200 keeps the bias of <eps> at ~1e-4 (README), below
-  # the statistical error of 10^5 samples at beta >= 10, where the fits are most
-  # sensitive; below beta = 0.5 the default delta tau = beta/1600 is finer and used.
+  # Points per unit tau, at least. 3200 keeps the bias of <eps> at -2e-4 (beta = 100) to
+  # -6e-4 (beta <= 1) (README), 1-2x the statistical error of 10^5 samples at beta >= 10;
+  # below beta = 0.5 the default delta tau = beta/1600 is finer and used.
   resolution: 3200
   bins: 140
   stability_grid: 25                         # (a, b) map of the analytic form
   trajectory: {gamma: "1/2", beta: 10.0, resolution: 2000}
   benchmark:
     gamma: "4/5"
-    betas: [0.1, 0.3, 1.0, 3.0, 10.0, 100.0]
+    betas: [0.1, 0.3, 1.0, 2.0, 3.0, 10.0, 100.0]
     # Paired with the reference (same noise); the bias against the continuum is fitted as
     # a r^-1/2 + b r^-1 on r >= 200 (README). 30 000 pairs resolve ~1e-4 at beta >= 1.
     resolutions: [40, 100, 200, 400, 600, 800, 1600, 3200]
@@ -33,7 +33,7 @@ gas:
   # Ch. 3: N rods on a ring, types alternating (length ratio gamma, masses 1+gamma, 1+1/gamma).
   gamma: "4/5"
   n_modes: 10             # N_mod (not stated in the thesis): bath holds 20/21 of the energy
-  exact_resolution: 400   # points per unit tau of the exact rule (|bias <eps>| < 1e-3, README)
+  exact_resolution: 400   # points per unit tau of the exact rule (bias <eps> -0.8e-3..-1.5e-3, README)
   pbeta_form: thesis      # analytic p_beta of the approximate rule: thesis (2.68) or generalised
   pbeta_ks_threshold: 0.05  # record the collisions at beta where the form's KS exceeds this
   benchmark_sizes: [100, 1000, 10000, 100000]   # event loop: tree vs O(N) scan

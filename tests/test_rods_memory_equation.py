@@ -139,13 +139,14 @@ def test_high_temperature_limit_is_slow_for_four_fifths():
 
 
 def test_default_resolution_bounds_the_grid_atom():
-    """Δτ = β/1600 below β = 2: the atom at ε = 1/ξ, ≈ 0.2 √(Δτ/β) = 0.5 % (measured
+    """Δτ = β/1600 below β = 4/3: the atom at ε = 1/ξ, ≈ 0.2 √(Δτ/β) = 0.5 % (measured
     0.43 %), stays below 1 % where the noise is large (γ = 1/2, β = 0.01; 10⁴ samples,
     counting error 0.07 %)."""
     from restitution.rods import default_resolution
 
     assert default_resolution("1/2", 0.01) == 160_000
-    assert default_resolution("4/5", 10.0) == 800
+    assert default_resolution("4/5", 1.0) == 1600
+    assert default_resolution("4/5", 10.0) == 1200
     eps = sample_exact("1/2", 0.01, 10_000, seed=23)
     assert np.mean(eps > 2 - 1e-9) < 0.01
 

@@ -122,8 +122,13 @@ def resolution_at_target(resolutions, bias, stderr, target=TARGET_BIAS):
     return index
 
 
-def _throughput(gamma, beta, resolution, *, seed, scheme, min_seconds=0.3, min_samples=64):
-    """Samples per second on one thread (noise generation included), after a warm-up."""
+def _throughput(gamma, beta, resolution, *, seed, scheme, min_seconds=0.3, min_samples=64,
+                repeats=3):  # fmt: skip
+    """Samples per second on one thread (noise generation included), after a warm-up.
+
+    The best of ``repeats`` timed runs of at least ``min_seconds`` each: single
+    timings on a shared machine scatter by 10–30 %, always towards slower.
+    """
     kwargs = {"seed": seed, "resolution": resolution, "threads": 1, "scheme": scheme}
     sample_exact(gamma, beta, 4, **kwargs)  # compile / warm up
     n = min_samples
@@ -132,8 +137,13 @@ def _throughput(gamma, beta, resolution, *, seed, scheme, min_seconds=0.3, min_s
         sample_exact(gamma, beta, n, **kwargs)
         elapsed = time.perf_counter() - t0
         if elapsed >= min_seconds or n >= 1 << 20:
-            return n / elapsed
+            break
         n *= 2
+    for _ in range(repeats - 1):
+        t0 = time.perf_counter()
+        sample_exact(gamma, beta, n, **kwargs)
+        elapsed = min(elapsed, time.perf_counter() - t0)
+    return n / elapsed
 
 
 def benchmark_exact(gamma, betas, resolutions, *, samples, reference_resolution, seeds,

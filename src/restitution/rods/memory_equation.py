@@ -33,9 +33,11 @@ sec. 2.2 to rounding: ε = γ for q ≡ 0, ε ≡ 1 for γ = 1, ξ ≤ ε ≤ 1/
 
 Accuracy. The running maximum of a Brownian path sampled on a grid is biased
 low by O(√(Δτ/β)); in ε these errors largely cancel (the memory terms are
-biased the same way): for γ = 4/5 the bias of ⟨ε⟩ falls roughly like
-r^−0.9 with the resolution r, to about −4e-4 at r = 800 (``benchmarks/``,
-README). As β → 0 the path rises by p + s within a time ~(p + s)²β around the
+biased the same way), but not entirely: for γ = 4/5 the bias of ⟨ε⟩ is
+a r^−½ + b r^−1 with the resolution r, a ≈ −0.03 for β ≤ 1 and −0.009 at
+β = 100 (b ≈ −0.13 to −0.2 for β ≥ 2): −1.0e-3 (β = 1) to −4.9e-4 (β = 100)
+at r = 800, and −5.4e-4 to −2.1e-4 at r = 3200 (paired benchmark,
+``benchmarks/``, README). As β → 0 the path rises by p + s within a time ~(p + s)²β around the
 maximum of q; when the chosen start is the grid maximum itself the plateau of
 w is zero and ε = 1/ξ exactly, an artefact of mass ≈ 0.2 √(Δτ/β) (measured
 for γ = 1/2 from β = 0.1 to 1e-3). :func:`default_resolution` therefore ties
@@ -75,7 +77,7 @@ __all__ = [
 ]
 
 #: Resolution (grid points per unit τ) used at β ≥ STEPS_PER_BETA / BASE_RESOLUTION.
-BASE_RESOLUTION = 800
+BASE_RESOLUTION = 1200
 #: Below that β the grid spacing is tied to β: Δτ = β / ``STEPS_PER_BETA``, which
 #: keeps the grid atom at ε = 1/ξ, ≈ 0.2 √(Δτ/β), below 1 % (README, tests).
 STEPS_PER_BETA = 1600.0
@@ -127,11 +129,13 @@ class GridSpec:
 def default_resolution(gamma, beta) -> int:
     """Grid resolution (points per unit τ) that :func:`sample_exact` uses by default.
 
-    ``BASE_RESOLUTION`` (800) points per unit τ for β ≥ 2, and Δτ = β/1600
+    ``BASE_RESOLUTION`` (1200) points per unit τ for β ≥ 4/3, and Δτ = β/1600
     below (``STEPS_PER_BETA``), rounded up to a multiple of p s (so that every
-    memory shift is on the grid). The bias of ⟨ε⟩ this gives (≲ 6e-4) and the
-    grid atom at ε = 1/ξ (< 1 %) are measured in ``benchmarks/`` and the tests
-    and documented in the README.
+    memory shift is on the grid). For γ = 4/5 this keeps the bias of ⟨ε⟩
+    against the continuum between −3.8e-4 (β = 100) and about −8e-4 (β ≈ 1–2,
+    where the grid is coarsest relative to the noise; 800 points gave −9.4e-4
+    at β = 2), and the grid atom at ε = 1/ξ below 1 %; both are measured in
+    ``benchmarks/`` and the tests and documented in the README.
     """
     ratio = parse_gamma(gamma)
     beta = _check_beta(beta)
