@@ -64,7 +64,7 @@ def pbeta_histograms(gamma, betas, n, *, seeds, bins, resolution=None, threads=N
         Histogram bins on [ξ, 1/ξ] (eq. 2.43), uniform in ε.
     resolution : int, optional
         Grid points per unit τ, at least: where :func:`default_resolution` asks
-        for a finer grid (β < 2, where Δτ = β/1600 keeps the grid atom at
+        for a finer grid (at small β, where Δτ = β/1600 keeps the grid atom at
         ε = 1/ξ below 1 %) that is used. Default: :func:`default_resolution`.
     threads : int, optional
         Worker threads for :func:`sample_exact`.
