@@ -64,6 +64,27 @@ def test_extrapolation_errors_are_calibrated():
     assert np.mean(chi2) == pytest.approx(1.0, abs=0.15)
 
 
+def test_extrapolation_with_correlated_errors_is_calibrated():
+    # The benchmark's differences share the reference samples and one path, so their
+    # errors are correlated (rho = 0.9 here): with the covariance the fit's errors are
+    # right (2-sigma coverage 95 %, binomial 3-sigma band 88-99 % for 400 replicas;
+    # mean chi^2 per degree of freedom 1 within 0.15 for 1200 degrees of freedom).
+    rng = np.random.default_rng(5)
+    resolutions = np.array([200, 400, 600, 800, 1600])
+    stderr = np.array([3e-4, 2e-4, 1.5e-4, 1.3e-4, 1e-4])
+    covariance = (0.1 * np.eye(5) + 0.9) * np.outer(stderr, stderr)
+    factor = np.linalg.cholesky(covariance)
+    truth = _differences(-0.03, 0.1, resolutions, 9600)
+    pulls, chi2 = [], []
+    for _ in range(400):
+        bias = truth + factor @ rng.standard_normal(5)
+        fit = extrapolate_bias(resolutions, bias, stderr, 9600, covariance=covariance)
+        pulls.append((fit["b"] - 0.1) / np.sqrt(fit["cov"][1, 1]))
+        chi2.append(fit["chi2"] / fit["dof"])
+    assert 0.88 < np.mean(np.abs(pulls) < 2) < 0.99
+    assert np.mean(chi2) == pytest.approx(1.0, abs=0.15)
+
+
 def test_extrapolation_needs_three_resolutions():
     fit = extrapolate_bias([200, 400], [1e-4, 5e-5], [1e-5, 1e-5], 800)
     assert np.isnan(fit["a"]) and np.isnan(fit["reference"])

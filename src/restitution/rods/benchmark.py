@@ -56,12 +56,12 @@ def aggregate_noise(z, factor):
     return z.reshape(n, m // factor, factor).sum(axis=2) / np.sqrt(factor)
 
 
-def extrapolate_bias(resolutions, bias, stderr, reference_resolution):
+def extrapolate_bias(resolutions, bias, stderr, reference_resolution, covariance=None):
     """Bias against the continuum from paired differences to a finite reference grid.
 
-    Weighted least squares of ``bias`` (⟨ε⟩_r − ⟨ε⟩_ref, standard errors
-    ``stderr``) on a (r^−½ − r_ref^−½) + b (r^−1 − r_ref^−1), the two leading
-    orders of the grid error.
+    Generalised least squares of ``bias`` (⟨ε⟩_r − ⟨ε⟩_ref) on
+    a (r^−½ − r_ref^−½) + b (r^−1 − r_ref^−1), the two leading orders of the grid
+    error.
 
     Parameters
     ----------
@@ -69,6 +69,9 @@ def extrapolate_bias(resolutions, bias, stderr, reference_resolution):
         Grid points per unit τ, paired differences to the reference and their
         standard errors.
     reference_resolution : int
+    covariance : array_like, shape (n, n), optional
+        Covariance of ``bias`` (the differences share the reference's samples
+        and one path, so they are correlated); default diagonal, ``stderr``².
 
     Returns
     -------
@@ -90,15 +93,20 @@ def extrapolate_bias(resolutions, bias, stderr, reference_resolution):
         return {"a": np.nan, "b": np.nan, "cov": np.full((2, 2), np.nan), "chi2": np.nan,
                 "dof": 0, "continuum": nan, "continuum_stderr": nan, "reference": np.nan,
                 "reference_stderr": np.nan}  # fmt: skip
-    weight = 1.0 / e[ok] ** 2
-    cov = np.linalg.inv(design[ok].T @ (design[ok] * weight[:, None]))
-    coef = cov @ (design[ok].T @ (weight * y[ok]))
+    if covariance is None:
+        weight = np.diag(1.0 / e[ok] ** 2)
+    else:
+        weight = np.linalg.inv(np.asarray(covariance, dtype=float)[np.ix_(ok, ok)])
+    x = design[ok]
+    cov = np.linalg.inv(x.T @ weight @ x)
+    coef = cov @ (x.T @ weight @ y[ok])
+    residual = x @ coef - y[ok]
     ref_basis = np.array([r_ref**-0.5, 1.0 / r_ref])
     return {
         "a": float(coef[0]),
         "b": float(coef[1]),
         "cov": cov,
-        "chi2": float(np.sum(weight * (design[ok] @ coef - y[ok]) ** 2)),
+        "chi2": float(residual @ weight @ residual),
         "dof": int(ok.sum() - 2),
         "continuum": basis @ coef,
         "continuum_stderr": np.sqrt(np.einsum("ij,jk,ik->i", basis, cov, basis)),
@@ -220,17 +228,21 @@ def benchmark_exact(gamma, betas, resolutions, *, samples, reference_resolution,
         eps_ref = np.concatenate(eps_ref)
         ref_mean[b], ref_mean_sq[b] = eps_ref.mean(), (eps_ref**2).mean()
         ref_se[b] = eps_ref.std(ddof=1) / np.sqrt(eps_ref.size)
+        differences = np.empty((resolutions.size, eps_ref.size))
         for r, res in enumerate(resolutions):
             eps = np.concatenate(eps_coarse[r])
             d, d2 = eps - eps_ref, eps**2 - eps_ref**2
+            differences[r] = d
             bias[b, r], bias_se[b, r] = d.mean(), d.std(ddof=1) / np.sqrt(d.size)
             bias2[b, r], bias2_se[b, r] = d2.mean(), d2.std(ddof=1) / np.sqrt(d2.size)
             rate[b, r] = _throughput(ratio, beta, int(res), seed=seed, scheme="refined")
             rate_grid[b, r] = _throughput(ratio, beta, int(res), seed=seed, scheme="grid")
         ref_rate[b] = _throughput(ratio, beta, ref_grid.resolution, seed=seed, scheme="refined",
                                   min_samples=4)  # fmt: skip
+        # The differences at different r share the reference and one path: correlated.
+        covariance = np.atleast_2d(np.cov(differences[in_fit])) / eps_ref.size
         fit = extrapolate_bias(resolutions[in_fit], bias[b, in_fit], bias_se[b, in_fit],
-                               ref_grid.resolution)  # fmt: skip
+                               ref_grid.resolution, covariance=covariance)  # fmt: skip
         coef[b] = fit["a"], fit["b"]
         coef_se[b] = np.sqrt(np.diag(fit["cov"]))
         chi2[b], dof[b] = fit["chi2"], fit["dof"]
