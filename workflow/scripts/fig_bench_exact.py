@@ -35,6 +35,7 @@ for b, beta in enumerate(ds.beta.values):
 for ax in (ax1, ax2):
     ax.set_xscale("log")
     ax.set_yscale("log")
+    ax.set_ylim(bottom=2e-5)  # a bias through zero (beta = 0.1) would set the scale otherwise
     ax.axhline(ds.attrs["target_bias"], color="k", lw=0.6, ls="--")
 ax1.axvline(1e5, color="k", lw=0.6, ls=":")
 ax1.set_xlabel("collisions per second (one core); solid: refined, dashed: plain grid")
