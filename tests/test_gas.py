@@ -5,8 +5,9 @@ import pytest
 from scipy import stats
 
 from restitution.gas import simulate
+from restitution.gas.benchmark import DEFAULT_PBETA
 
-PBETA = {"form": "thesis", "a": 3.215, "b": 40.42}  # the γ = 4/5 fit (README)
+PBETA = DEFAULT_PBETA  # the γ = 4/5 thesis-form fit of the default run (README)
 
 
 @pytest.fixture(scope="module")

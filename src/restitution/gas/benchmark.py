@@ -20,7 +20,7 @@ __all__ = ["benchmark_density_modes", "benchmark_event_loop", "fitted_pbeta"]
 
 # The thesis-form fit to the gamma = 4/5 Monte-Carlo of the default run (README), for
 # benchmarks run before the workflow has made results/thesis/pbeta/fit_4-5.nc.
-DEFAULT_PBETA = {"form": "thesis", "a": 3.215, "b": 40.42}
+DEFAULT_PBETA = {"form": "thesis", "a": 3.2166, "b": 40.451}
 
 
 def fitted_pbeta(path):

@@ -121,13 +121,9 @@ def resolution_at_target(resolutions, bias, stderr, target=TARGET_BIAS):
     Returns the index into ``resolutions`` (sorted ascending), or −1 if none.
     """
     bound = np.abs(np.asarray(bias, dtype=float)) + 2.0 * np.asarray(stderr, dtype=float)
-    good = np.isfinite(bound) & (bound < target)
-    index = -1
-    for i in range(good.size - 1, -1, -1):
-        if not good[i]:
-            break
-        index = i
-    return index
+    bad = np.flatnonzero(~(bound < target))  # NaN (not measurable) counts as missed
+    first = bad[-1] + 1 if bad.size else 0
+    return int(first) if first < bound.size else -1
 
 
 def _throughput(gamma, beta, resolution, *, seed, scheme, min_seconds=0.3, min_samples=64,
