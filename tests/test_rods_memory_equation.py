@@ -245,10 +245,10 @@ def test_gamma_forms_agree():
 def test_refined_scheme_is_the_fine_grid_solution(gamma, beta, beta_long, resolution):
     """The two-level scheme returns, bit for bit, the plain fine-grid solution of its
     own fine path (its coarse noise with every phase cell interpolated)."""
-    from restitution.rods.memory_equation import _RefinedSolver, _setup, _solve_bridges
+    from restitution.rods.memory_equation import _grid, _parse, _RefinedSolver, _solve_bridges
     from restitution.rods.refinement import fill_all_phase_cells
 
-    grid, sd_short, sd_long = _setup(gamma, beta, beta_long, resolution)
+    grid, sd_short, sd_long = _grid(*_parse(gamma, beta, beta_long), resolution)
     solver = _RefinedSolver(grid, sd_short, sd_long)
     assert solver.factor > 1
     noise = solver.draw(np.random.default_rng(17), 60)
@@ -267,21 +267,18 @@ def test_refined_scheme_grows_its_list_of_changes():
     """A collision that overflows the work arrays' list of changes of w is solved again
     with a longer list: the same ε, bit for bit, as with room from the start."""
     from restitution.rods import refinement
-    from restitution.rods.memory_equation import _RefinedSolver, _setup
+    from restitution.rods.memory_equation import _grid, _parse, _RefinedSolver
 
-    grid, sd_short, sd_long = _setup("4/5", 30.0, None, 400)
+    grid, sd_short, sd_long = _grid(*_parse("4/5", 30.0, None), 400)
     solver = _RefinedSolver(grid, sd_short, sd_long)
-    z_short, z_long, u, keys = solver.draw(np.random.default_rng(5), 20)
-    c = solver.coarse
-    args = (z_short, z_long, u, keys, sd_short, sd_long, grid.step, solver.factor,
-            float(grid.ratio.period), solver.crit, solver.bridge_factor)  # fmt: skip
-    roomy = refinement._work_arrays(c.n_short, c.n_long, solver.factor)
-    tight = refinement._work_arrays(c.n_short, c.n_long, solver.factor, capacity=4)
-    eps, visited, _ = refinement.solve_batch(*args, roomy)
-    eps_tight, visited_tight, grown = refinement.solve_batch(*args, tight)
+    noise = solver.draw(np.random.default_rng(5), 20)
+    roomy = refinement.refined_grid(grid)
+    tight = refinement.refined_grid(grid, capacity=4)
+    eps, visited, _ = refinement.solve_batch(*noise, sd_short, sd_long, roomy)
+    eps_tight, visited_tight, grown = refinement.solve_batch(*noise, sd_short, sd_long, tight)
     assert np.array_equal(eps, eps_tight)
     assert np.array_equal(visited, visited_tight)
-    assert grown[-1].shape[0] > 4  # it did overflow (w changes at ~700 points here)
+    assert grown.work.change_time.shape[0] > 4  # it did overflow: w changes many times here
 
 
 def test_counter_normal_is_standard_normal():

@@ -10,11 +10,8 @@ import xarray as xr
 
 from ..io import read_dataset
 from ..rods.fit import pbeta_spec
-from ..rods.ratios import parse_gamma
 from . import simulation
-from .queue import tree_arrays
-from .ring import init_queue, run_events, run_events_scan
-from .rules import RULES
+from .ring import run_events, run_events_scan
 
 __all__ = ["benchmark_density_modes", "benchmark_event_loop", "fitted_pbeta"]
 
@@ -30,72 +27,31 @@ def fitted_pbeta(path):
     return pbeta_spec(read_dataset(path), "thesis")
 
 
-def _state(n, seed, gamma):
-    ratio = parse_gamma(gamma)
-    x, v, bath, mass, short = simulation._initial_state(n, ratio, "equilibrium", 10,
-                                                        np.random.default_rng(seed))  # fmt: skip
-    return x, v, bath, mass, short
+def _run(n, seed, gamma, pbeta):
+    """The equilibrium gas of N = n with the approximate rule, as :func:`simulate` sets it up."""
+    return simulation.prepare_run(n, rule="approximate", seed=seed, gamma=gamma, pbeta=pbeta,
+                                  initial="equilibrium")  # fmt: skip
 
 
-def _warm_up(approx, exact, rule, gamma, seed):
-    """Compile both kernels before anything is timed."""
-    x, v, bath, mass, _ = _state(8, seed, gamma)
-    state = np.ascontiguousarray(np.stack([x, np.zeros(8), v, bath], axis=1))
-    masses = np.array([mass[0], mass[1]])
-    size, tree, times = tree_arrays(8)
-    init_queue(state, 8.0, 0.0, times, tree, size)
-    counters = np.zeros(3, dtype=np.int64)
-    run_events(
-        state.copy(),
-        masses,
-        times,
-        tree,
-        size,
-        8.0,
-        np.zeros(2),
-        np.inf,
-        10,
-        10,
-        0.0,
-        rule,
-        0.8,
-        approx,
-        exact,
-        counters,
-        np.zeros(0, dtype=np.int64),
-        0.0,
-        0.0,
-        10**15,
-    )
-    run_events_scan(state.copy(), masses, 8.0, np.zeros(2), np.inf, 10, 10, rule, 0.8, approx,
-                    exact, np.zeros(3, dtype=np.int64))  # fmt: skip
+def _advance(run, algorithm, max_collisions):
+    progress = run.progress._replace(max_collisions=int(max_collisions))
+    if algorithm == "tree":
+        run_events(run.ring, run.queue, run.rule, run.rules, progress, np.inf)
+    else:
+        run_events_scan(run.ring, run.rule, run.rules, progress, np.inf)
 
 
-def _rate(n, algorithm, seed, gamma, rule, approx, exact, min_seconds):
+def _rate(n, algorithm, seed, gamma, pbeta, min_seconds):
     """Collisions per second of one timing from the equilibrium state of N = n."""
-    x, v, bath, mass, _ = _state(n, seed, gamma)
-    state = np.ascontiguousarray(np.stack([x, np.zeros(n), v, bath], axis=1))
-    masses = np.array([mass[0], mass[1]])
-    clock = np.zeros(2)
-    counters = np.zeros(3, dtype=np.int64)
+    run = _run(n, seed, gamma, pbeta)
     budget = 1000 if algorithm == "tree" else 20
     done, elapsed = 0, 0.0
-    if algorithm == "tree":
-        size, tree, times = tree_arrays(n)
-        init_queue(state, float(n), 0.0, times, tree, size)
-    simulation._seed_numba(seed)
     while elapsed < min_seconds or (algorithm == "scan" and done < 200):
         budget *= 2
         t0 = time.perf_counter()
-        if algorithm == "tree":
-            run_events(state, masses, times, tree, size, float(n), clock, np.inf, done + budget,
-                       10, 0.0, rule, 0.8, approx, exact, counters, np.zeros(0, dtype=np.int64),
-                       0.0, 0.0, 10**15)  # fmt: skip
-        else:
-            run_events_scan(state, masses, float(n), clock, np.inf, done + budget, 10, rule, 0.8,
-                            approx, exact, counters)  # fmt: skip
+        _advance(run, algorithm, done + budget)
         elapsed += time.perf_counter() - t0
-        done = int(counters[0])
+        done = int(run.progress.counters[0])
         if elapsed > 5 * min_seconds:
             break
     return done / elapsed
@@ -105,22 +61,21 @@ def benchmark_event_loop(sizes, *, pbeta, gamma="4/5", seed=0, min_seconds=0.5, 
                          log=None):  # fmt: skip
     """Collisions per second of both algorithms with the approximate rule, per N.
 
-    Both start from the same equilibrium state; the tree runs for at least
-    ``min_seconds``, the scan for at least ``min_seconds`` or 200 collisions;
-    the median of ``repeats`` timings is kept. The approximate rule's table
-    draw (sampling) is included in the cost.
+    Both start from the same equilibrium state, set up by
+    :func:`.simulation.prepare_run` as :func:`.simulate` sets it up (the record of
+    β per collision included); the tree runs for at least ``min_seconds``, the scan
+    for at least ``min_seconds`` or 200 collisions; the median of ``repeats``
+    timings is kept. The approximate rule's table draw (sampling) is included in
+    the cost.
     """
-    table = simulation.pbeta_table(parse_gamma(gamma), pbeta)
-    approx = simulation._approx_tuple(table)
-    exact = simulation._dummy_exact()
-    rule = RULES["approximate"]
     rates = {"tree": [], "scan": []}
-    _warm_up(approx, exact, rule, gamma, seed)
+    for algorithm in ("tree", "scan"):  # compile both before anything is timed
+        _advance(_run(8, seed, gamma, pbeta), algorithm, 10)
     for n in sizes:
         for algorithm in ("tree", "scan"):
-            # The median of `repeats` timings: single ones scatter by ~10 % on a shared VM.
+            # The median of `repeats` timings: single ones scatter on a shared machine.
             rates[algorithm].append(float(np.median([
-                _rate(n, algorithm, seed, gamma, rule, approx, exact, min_seconds)
+                _rate(n, algorithm, seed, gamma, pbeta, min_seconds)
                 for _ in range(repeats)])))  # fmt: skip
         if log is not None:
             log(f"N = {n}: tree {rates['tree'][-1]:.3g}/s, scan {rates['scan'][-1]:.3g}/s, "
@@ -166,10 +121,10 @@ def benchmark_density_modes(mode_counts, *, pbeta, n_particles=10_000, t_max=200
         walls.append(float(ds.attrs["wall_time_s"]))
         if n_k:
             out = np.zeros(int(n_k), dtype=np.complex128)
-            simulation._density_modes(state, 0.0, float(n_particles), out)
+            simulation.accumulate_density_modes(state, 0.0, float(n_particles), out)
             t0 = time.perf_counter()
             for _ in range(50):
-                simulation._density_modes(state, 0.0, float(n_particles), out)
+                simulation.accumulate_density_modes(state, 0.0, float(n_particles), out)
             kernel.append((time.perf_counter() - t0) / 50)
         else:
             kernel.append(0.0)

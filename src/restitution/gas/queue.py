@@ -11,14 +11,27 @@ cheaper than three independent heap updates, and with no position bookkeeping.
 
 from __future__ import annotations
 
+from typing import NamedTuple
+
 import numba
 import numpy as np
 
-__all__ = ["tree_arrays", "tree_build", "tree_top", "tree_update_range"]
+__all__ = ["EventQueue", "tree_arrays", "tree_build", "tree_top", "tree_update_range"]
 
 
-def tree_arrays(n):
-    """(size, tree, times) for n pairs.
+class EventQueue(NamedTuple):
+    """The tournament tree of :func:`tree_arrays`."""
+
+    #: Leaves: the smallest power of two ≥ n.
+    size: int
+    #: ``tree[node]``: the pair with the earliest time below ``node``.
+    tree: np.ndarray
+    #: ``times[size + p]``: pair p's next collision time; ``times[node]``: the earliest below.
+    times: np.ndarray
+
+
+def tree_arrays(n) -> EventQueue:
+    """The (empty) queue of n pairs: (size, tree, times).
 
     ``times[size + p]`` is pair p's next collision time (∞ for the padding
     leaves p ≥ n); an inner node holds the earliest time below it in
@@ -31,7 +44,7 @@ def tree_arrays(n):
         size *= 2
     tree = np.empty(2 * size, dtype=np.int64)
     times = np.full(2 * size, np.inf)
-    return size, tree, times
+    return EventQueue(size, tree, times)
 
 
 @numba.njit(cache=True, nogil=True, inline="always")

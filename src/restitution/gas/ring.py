@@ -24,20 +24,62 @@ advanced lazily: O(log N) per collision instead of the thesis' O(N) scan
 from __future__ import annotations
 
 import math
+from typing import NamedTuple
 
 import numba
 import numpy as np
 
-from .queue import tree_build, tree_top, tree_update_range
-from .rules import APPROXIMATE, CONSTANT, approximate_rule, exact_rule
+from .queue import EventQueue, tree_build, tree_top, tree_update_range
+from .rules import APPROXIMATE, CONSTANT, CollisionRules, approximate_rule, exact_rule
 
-__all__ = ["RUNNING", "COLLAPSE", "COLLISION_LIMIT", "run_events", "run_events_scan"]
+__all__ = [
+    "COLLAPSE",
+    "COLLISION_LIMIT",
+    "RUNNING",
+    "Progress",
+    "Ring",
+    "init_queue",
+    "run_events",
+    "run_events_scan",
+]
 
 RUNNING, COLLAPSE, COLLISION_LIMIT = 0, 1, 2
 
 
 # Columns of the state array: one row (one cache line) per particle.
 X, LAST, V, BATH = 0, 1, 2, 3
+
+
+class Ring(NamedTuple):
+    """The gas: N rods on a ring of length N."""
+
+    #: One row per particle: position at its last collision, time of that collision,
+    #: velocity, bath temperature (columns X, LAST, V, BATH).
+    state: np.ndarray
+    #: Masses Γ₁ (even particles, the shorter rods) and Γ₂ (odd ones).
+    masses: np.ndarray
+    length: float
+    #: N_mod, vibrational modes per rod (eq. 3.5).
+    n_modes: int
+    #: 1/τ of the bath damping (ch. 3.5.2); 0 for none.
+    damping_rate: float
+
+
+class Progress(NamedTuple):
+    """The event loop's clock and counters, updated in place, and its limits."""
+
+    #: [current time, time of the last collapse check].
+    clock: np.ndarray
+    #: [collisions, table fallbacks, collisions at the last collapse check].
+    counters: np.ndarray
+    #: Collisions per bin of log10 β (length 0: not recorded).
+    beta_histogram: np.ndarray
+    histogram_lo: float
+    histogram_inv_width: float
+    #: Collisions between two collapse checks.
+    collapse_window: int
+    #: Stop with COLLISION_LIMIT after this many collisions.
+    max_collisions: int
 
 
 @numba.njit(cache=True, nogil=True, inline="always")
@@ -59,20 +101,28 @@ def _pair_time(i, n, length, state, now):
 
 
 @numba.njit(cache=True, nogil=True)
-def init_queue(state, length, now, times, tree, size):
+def _init_queue(state, length, now, times, tree, size):
     n = state.shape[0]
     for i in range(n):
         times[size + i] = _pair_time(i, n, length, state, now)
     tree_build(times, tree, size, n)
 
 
+def init_queue(ring: Ring, queue: EventQueue, now: float = 0.0) -> None:
+    """Fill ``queue`` with every pair's next collision time seen from ``now``."""
+    _init_queue(ring.state, ring.length, now, queue.times, queue.tree, queue.size)
+
+
 @numba.njit(cache=True, nogil=True, inline="always")
-def _collide(i, n, tc, state, masses, n_modes, damping_rate, rule, epsilon, approx, exact,
-             beta_hist, hist_lo, hist_inv_width):  # fmt: skip
+def _collide(i, tc, state, masses, n_modes, damping_rate, rule, epsilon, table, exact, beta_hist,
+             hist_lo, hist_inv_width):  # fmt: skip
     """Advance the pair (i, i+1) to time tc and apply one collision. Returns used_table.
 
-    Even particles are the shorter rods (mass masses[0]), odd ones the longer.
+    Even particles are the shorter rods (mass masses[0]), odd ones the longer. The
+    ring's fields come unpacked: the caller's loop unpacks them once (reading an
+    array out of a tuple costs a reference count each time).
     """
+    n = state.shape[0]
     j = i + 1 if i + 1 < n else 0
     dt = tc - state[i, LAST]
     state[i, X] += state[i, V] * dt
@@ -96,7 +146,7 @@ def _collide(i, n, tc, state, masses, n_modes, damping_rate, rule, epsilon, appr
     if rule == CONSTANT:
         eps, beta, used = epsilon, np.inf, True
     elif rule == APPROXIMATE:
-        eps, beta, used = approximate_rule(e_tr, t_short, t_long, approx)
+        eps, beta, used = approximate_rule(e_tr, t_short, t_long, table)
     else:
         eps, beta, used = exact_rule(e_tr, t_short, t_long, exact)
     if beta_hist.shape[0] > 0 and beta < np.inf:
@@ -106,24 +156,29 @@ def _collide(i, n, tc, state, masses, n_modes, damping_rate, rule, epsilon, appr
     velocity_cm = (m_i * state[i, V] + m_j * state[j, V]) / big_m
     state[i, V] = velocity_cm - eps * u * m_j / big_m
     state[j, V] = velocity_cm + eps * u * m_i / big_m
-    new_bath = 0.5 * (state[i, BATH] + state[j, BATH]) + (1.0 - eps * eps) * e_tr / (2.0 * n_modes)
+    new_bath = (0.5 * (state[i, BATH] + state[j, BATH])
+                + (1.0 - eps * eps) * e_tr / (2.0 * n_modes))  # fmt: skip
     state[i, BATH] = new_bath
     state[j, BATH] = new_bath
     return used
 
 
 @numba.njit(cache=True, nogil=True, inline="always")
-def _event_loop(state, masses, times, tree, size, length, clock, t_stop, max_collisions, n_modes,
-                damping_rate, rule, epsilon, approx, exact, counters, beta_hist, hist_lo,
-                hist_inv_width, collapse_window):  # fmt: skip
+def _event_loop(ring, queue, rule, rules, progress, t_stop):
     """Process collisions up to time ``t_stop`` (tournament-tree algorithm).
 
-    ``clock[0]`` is the current time; ``counters`` = [collisions, table
-    fallbacks, collisions at the last collapse check]; ``clock[1]`` the time
-    of the last check. Every ``collapse_window`` collisions the time advanced
-    is compared with the time: if it is below 1e-12 of it, the collision rate
-    has diverged (inelastic collapse, ch. 3.2.2). Returns the status.
+    Every ``progress.collapse_window`` collisions the time advanced is compared
+    with the time: if it is below 1e-12 of it, the collision rate has diverged
+    (inelastic collapse, ch. 3.2.2). Returns the status.
     """
+    state, masses, length = ring.state, ring.masses, ring.length
+    n_modes, damping_rate = ring.n_modes, ring.damping_rate
+    epsilon, table, exact = rules
+    times, tree, size = queue.times, queue.tree, queue.size
+    clock, counters = progress.clock, progress.counters
+    beta_hist = progress.beta_histogram
+    hist_lo, hist_inv_width = progress.histogram_lo, progress.histogram_inv_width
+    collapse_window, max_collisions = progress.collapse_window, progress.max_collisions
     n = state.shape[0]
     while True:
         pair = tree_top(tree)
@@ -132,7 +187,7 @@ def _event_loop(state, masses, times, tree, size, length, clock, t_stop, max_col
             return RUNNING
         if counters[0] >= max_collisions:
             return COLLISION_LIMIT
-        used = _collide(pair, n, tc, state, masses, n_modes, damping_rate, rule, epsilon, approx,
+        used = _collide(pair, tc, state, masses, n_modes, damping_rate, rule, epsilon, table,
                         exact, beta_hist, hist_lo, hist_inv_width)  # fmt: skip
         if not used:
             counters[1] += 1
@@ -158,56 +213,44 @@ def _event_loop(state, masses, times, tree, size, length, clock, t_stop, max_col
 # One compiled loop per rule: the rule is a constant inside each, so the compiler drops
 # the other rules' code, which otherwise costs two thirds of the time of a collision.
 @numba.njit(cache=True, nogil=True)
-def _run_constant(state, masses, times, tree, size, length, clock, t_stop, max_collisions, n_modes,
-                  damping_rate, epsilon, approx, exact, counters, beta_hist, hist_lo,
-                  hist_inv_width, collapse_window):  # fmt: skip
-    return _event_loop(state, masses, times, tree, size, length, clock, t_stop, max_collisions,
-                       n_modes, damping_rate, 0, epsilon, approx, exact, counters, beta_hist,
-                       hist_lo, hist_inv_width, collapse_window)  # fmt: skip
+def _run_constant(ring, queue, rules, progress, t_stop):
+    return _event_loop(ring, queue, 0, rules, progress, t_stop)
 
 
 @numba.njit(cache=True, nogil=True)
-def _run_approximate(state, masses, times, tree, size, length, clock, t_stop, max_collisions,
-                     n_modes, damping_rate, epsilon, approx, exact, counters, beta_hist, hist_lo,
-                     hist_inv_width, collapse_window):  # fmt: skip
-    return _event_loop(state, masses, times, tree, size, length, clock, t_stop, max_collisions,
-                       n_modes, damping_rate, 1, epsilon, approx, exact, counters, beta_hist,
-                       hist_lo, hist_inv_width, collapse_window)  # fmt: skip
+def _run_approximate(ring, queue, rules, progress, t_stop):
+    return _event_loop(ring, queue, 1, rules, progress, t_stop)
 
 
 @numba.njit(cache=True, nogil=True)
-def _run_exact(state, masses, times, tree, size, length, clock, t_stop, max_collisions, n_modes,
-               damping_rate, epsilon, approx, exact, counters, beta_hist, hist_lo, hist_inv_width,
-               collapse_window):  # fmt: skip
-    return _event_loop(state, masses, times, tree, size, length, clock, t_stop, max_collisions,
-                       n_modes, damping_rate, 2, epsilon, approx, exact, counters, beta_hist,
-                       hist_lo, hist_inv_width, collapse_window)  # fmt: skip
+def _run_exact(ring, queue, rules, progress, t_stop):
+    return _event_loop(ring, queue, 2, rules, progress, t_stop)
 
 
 _LOOPS = (_run_constant, _run_approximate, _run_exact)  # indexed by rules.RULES
 
 
-def run_events(state, masses, times, tree, size, length, clock, t_stop, max_collisions, n_modes,
-               damping_rate, rule, epsilon, approx, exact, counters, beta_hist, hist_lo,
-               hist_inv_width, collapse_window):  # fmt: skip
-    """Process collisions up to ``t_stop`` with rule ``rule`` (see :func:`_event_loop`)."""
-    if times.shape != (2 * size,) or tree.shape != (2 * size,) or size < state.shape[0]:
-        raise ValueError("times and tree must come from queue.tree_arrays(n_particles)")
-    return _LOOPS[rule](state, masses, times, tree, size, length, clock, t_stop, max_collisions,
-                        n_modes, damping_rate, epsilon, approx, exact, counters, beta_hist,
-                        hist_lo, hist_inv_width, collapse_window)  # fmt: skip
+def run_events(ring: Ring, queue: EventQueue, rule: int, rules: CollisionRules,
+               progress: Progress, t_stop: float) -> int:  # fmt: skip
+    """Process collisions up to ``t_stop`` with rule ``rule`` (``rules.RULES``).
+
+    Updates ``ring.state``, ``queue`` and ``progress`` in place and returns the
+    status: RUNNING (``t_stop`` reached, or nothing left to happen), COLLAPSE or
+    COLLISION_LIMIT.
+    """
+    if queue.size < ring.state.shape[0] or queue.times.shape != (2 * queue.size,):
+        raise ValueError("queue must come from queue.tree_arrays(n_particles)")
+    return _LOOPS[rule](ring, queue, rules, progress, float(t_stop))
 
 
 @numba.njit(cache=True, nogil=True)
-def run_events_scan(state, masses, length, clock, t_stop, max_collisions, n_modes, rule, epsilon,
-                    approx, exact, counters):  # fmt: skip
-    """The thesis' algorithm (ch. 3.2.1): scan all pairs for the next collision, O(N) each.
-
-    Kept as the baseline of ``benchmarks/``; no damping, no collapse check.
-    """
+def _scan(ring, rule, rules, progress, t_stop):
+    state, masses, length = ring.state, ring.masses, ring.length
+    epsilon, table, exact = rules
+    clock, counters = progress.clock, progress.counters
     n = state.shape[0]
     no_hist = np.zeros(0, dtype=np.int64)
-    while counters[0] < max_collisions:
+    while counters[0] < progress.max_collisions:
         now = clock[0]
         best, best_t = -1, np.inf
         for i in range(n):
@@ -216,8 +259,17 @@ def run_events_scan(state, masses, length, clock, t_stop, max_collisions, n_mode
                 best, best_t = i, t
         if best < 0 or best_t > t_stop:
             return RUNNING
-        _collide(best, n, best_t, state, masses, n_modes, 0.0, rule, epsilon, approx, exact,
+        _collide(best, best_t, state, masses, ring.n_modes, 0.0, rule, epsilon, table, exact,
                  no_hist, 0.0, 0.0)  # fmt: skip
         clock[0] = best_t
         counters[0] += 1
     return COLLISION_LIMIT
+
+
+def run_events_scan(ring: Ring, rule: int, rules: CollisionRules, progress: Progress,
+                    t_stop: float) -> int:  # fmt: skip
+    """The thesis' algorithm (ch. 3.2.1): scan all pairs for the next collision, O(N) each.
+
+    Kept as the baseline of ``benchmarks/``; no damping, no collapse check.
+    """
+    return _scan(ring._replace(damping_rate=0.0), rule, rules, progress, float(t_stop))

@@ -39,7 +39,9 @@ of sec. 2.2, holds for any parameters. With v(η) = η − 1/η (2.69):
 
 from __future__ import annotations
 
+import functools
 import math
+from typing import NamedTuple
 
 import numba
 import numpy as np
@@ -49,9 +51,11 @@ from .ratios import parse_gamma
 
 __all__ = [
     "FORMS",
+    "FormKernel",
     "analytic_cdf",
     "analytic_pdf",
     "cdf_and_pdf",
+    "check_density",
     "f_tilde",
     "form_parameters",
     "keywords",
@@ -70,6 +74,26 @@ NONNEGATIVE = frozenset({"k", "alpha", "nu"})
 N_THETA = max(len(names) for names in FORMS.values())
 #: Kernel code of each form.
 FORM_CODES = {"thesis": 0, "generalised": 1}
+
+
+class FormKernel(NamedTuple):
+    """What the numba kernels of one analytic form need; built by :func:`prepare`.
+
+    Every kernel of this module and of :mod:`.sampling` takes these five fields
+    as its trailing arguments (``*kernel``), so that one compiled kernel serves
+    every form and parameter set.
+    """
+
+    #: Code of the form (``FORM_CODES``).
+    code: int
+    #: The form's parameters in ``FORMS`` order, padded with zeros to ``N_THETA``.
+    theta: tuple
+    #: ξ = 1/(p + s − 1) (eq. 2.35).
+    xi: float
+    #: (2 log γ)², the squared width of the inner region γ² ≤ z ≤ γ⁻² in log z.
+    c: float
+    #: γ = p/s, where the density is δ(ε − γ) at β = ∞ (eq. 2.41).
+    gamma: float
 
 
 @numba.njit(cache=True, nogil=True)
@@ -97,6 +121,8 @@ def f_tilde(z, y, form, theta, xi, c):
 @numba.njit(cache=True, nogil=True)
 def _pdf(eps, beta, form, theta, xi, c, gamma):
     """Eq. (2.62); written so that β = 0 gives ε³ ∂²f̃/∂z²(ε², 0) (eq. 2.63) exactly."""
+    if math.isnan(eps):
+        return np.nan
     if not eps > 0.0:
         return 0.0
     if math.isinf(beta):
@@ -113,6 +139,8 @@ def _pdf(eps, beta, form, theta, xi, c, gamma):
 @numba.njit(cache=True, nogil=True)
 def _cdf(eps, beta, form, theta, xi, c, gamma):
     """Eq. (3.10): D_β(ε) = 1 − ½ e^{β(1−ε²)/2 − β f̃(ε², β/2)/2} (1 + ∂f̃/∂z(ε⁻², ε²β/2))."""
+    if math.isnan(eps):
+        return np.nan
     if not eps > 0.0:
         return 0.0
     if math.isinf(beta):
@@ -180,8 +208,8 @@ def form_parameters(form, a, b, params=None):
     return np.array([float(values[name]) for name in names])
 
 
-def prepare(gamma, a, b, form="thesis", params=None):
-    """Everything the kernels need: (form code, θ, ξ, c = (2 log γ)², γ).
+def prepare(gamma, a, b, form="thesis", params=None) -> FormKernel:
+    """Validate a form's parameters and build its :class:`FormKernel`.
 
     θ is the form's parameters padded with zeros to ``N_THETA`` floats.
     """
@@ -195,7 +223,8 @@ def prepare(gamma, a, b, form="thesis", params=None):
     # θ as a fixed-length tuple of floats: one kernel type for every form, and no
     # reference counting in the kernels' hot loops (an array argument costs 3× there).
     padded = tuple(float(x) for x in theta) + (0.0,) * (N_THETA - theta.size)
-    return FORM_CODES[form], padded, ratio.xi, (2.0 * math.log(ratio.gamma)) ** 2, ratio.gamma
+    return FormKernel(FORM_CODES[form], padded, ratio.xi, (2.0 * math.log(ratio.gamma)) ** 2,
+                      ratio.gamma)  # fmt: skip
 
 
 def _check_beta_array(beta):
@@ -205,13 +234,57 @@ def _check_beta_array(beta):
     return beta
 
 
-def _evaluate(kernel, eps, beta, gamma, a, b, form, params):
-    code, theta, xi, c, g = prepare(gamma, a, b, form, params)
+def _evaluate(kernel, eps, beta, form_kernel):
     eps, beta = np.broadcast_arrays(np.asarray(eps, dtype=float), _check_beta_array(beta))
     flat_eps = np.ascontiguousarray(eps).ravel()
     out = np.empty(flat_eps.size)
-    kernel(flat_eps, np.ascontiguousarray(beta).ravel(), code, theta, xi, c, g, out)
+    kernel(flat_eps, np.ascontiguousarray(beta).ravel(), *form_kernel, out)
     return out.reshape(eps.shape) if eps.ndim else float(out[0])
+
+
+#: Where :func:`check_density` evaluates p_β(ε): β log-spaced over the range the gas
+#: meets, ε on [ξ, 1/ξ] with γ itself among the points (the densities' sharpest feature).
+_CHECK_BETA = np.geomspace(1e-3, 1e4, 57)
+_CHECK_EPS_POINTS = 601
+#: Relative tolerance of the positivity check: p_β(ε) ≥ −tol · max_ε p_β(ε).
+_CHECK_TOLERANCE = 1e-9
+
+
+@functools.lru_cache(maxsize=64)
+def _density_violation(form_kernel):
+    """(min p/max p, ε, β) of the most negative relative density on the check grid."""
+    eps = np.union1d(np.linspace(form_kernel.xi, 1.0 / form_kernel.xi, _CHECK_EPS_POINTS),
+                     [form_kernel.gamma])  # fmt: skip
+    p = _evaluate(_pdf_many, eps[:, None], _CHECK_BETA[None, :], form_kernel)
+    relative = p / p.max(axis=0)
+    i, j = np.unravel_index(np.argmin(relative), relative.shape)
+    return float(relative[i, j]), float(eps[i]), float(_CHECK_BETA[j])
+
+
+def check_density(form_kernel: FormKernel, form: str = "") -> None:
+    """Refuse parameters for which the form is not a probability density.
+
+    The construction of sec. 2.3 guarantees normalisation (2.39) and detailed
+    balance (2.44) for any parameters, but positivity (2.40) only in a region
+    of them (App. A.1): outside it, e.g. for large a/b, p_β(ε) < 0 near ε = γ at
+    large β. This evaluates p_β(ε) on a fixed (ε, β) grid (β from 1e-3 to 1e4)
+    and raises if min p < −1e-9 · max p at any β. Samplers call it, since
+    inverting a non-monotone D_β gives no sample of anything.
+
+    Raises
+    ------
+    ValueError
+        Naming the parameters and where the density is negative.
+    """
+    worst, eps, beta = _density_violation(form_kernel)
+    if worst < -_CHECK_TOLERANCE:
+        names = FORMS[form] if form in FORMS else ()
+        given = ", ".join(f"{n} = {v:g}" for n, v in zip(names, form_kernel.theta, strict=False))
+        raise ValueError(
+            f"the analytic form {form!r} with {given or form_kernel.theta} is not a probability "
+            f"density: p_beta(eps) / max p_beta = {worst:.3g} at eps = {eps:.4g}, beta = "
+            f"{beta:.4g} (positivity, eq. 2.40, fails; see docs/analytic-pbeta.md)"
+        )
 
 
 def analytic_pdf(eps, beta, gamma, a, b, *, form="thesis", **params):
@@ -238,12 +311,12 @@ def analytic_pdf(eps, beta, gamma, a, b, *, form="thesis", **params):
     numpy.ndarray
         p_β(ε) (units 1), zero outside [ξ, 1/ξ].
     """
-    return _evaluate(_pdf_many, eps, beta, gamma, a, b, form, params)
+    return _evaluate(_pdf_many, eps, beta, prepare(gamma, a, b, form, params))
 
 
 def analytic_cdf(eps, beta, gamma, a, b, *, form="thesis", **params):
     """The analytic distribution function D_β(ε), eq. (3.10); arguments as in analytic_pdf."""
-    return _evaluate(_cdf_many, eps, beta, gamma, a, b, form, params)
+    return _evaluate(_cdf_many, eps, beta, prepare(gamma, a, b, form, params))
 
 
 def parameter_dict(form, values):

@@ -1,5 +1,9 @@
 """The "exact" two-rod collision: the memory equation (2.18) of the thesis.
 
+T. Aspelmeier, *Microscopic models of energy dissipation by internal degrees of
+freedom in particle collisions*, Dissertation, Georg-August-Universität Göttingen
+(2000), ch. 2.
+
 In the hard-core limit the normalised velocity gain w(τ) of two colliding rods
 with length ratio γ = p/s obeys (eq. 2.18)
 
@@ -12,11 +16,9 @@ contact.
 
 Discretisation
 --------------
-The grid spacing is Δτ = 1/(p s K) for an integer K, so that Γ₁ = p(p+s)K Δτ,
-Γ₂ = s(p+s)K Δτ and the collision window p + s = ps(p+s)K Δτ are whole numbers
-of steps: every memory shift νΓ_i lands on a grid point and the memory sums
-can be kept as running sums, S_i(τ) = S_i(τ − Γ_i) + w(τ − Γ_i), which makes
-each step O(1). ``resolution`` = grid points per unit τ = p s K.
+On the grid of :mod:`.grid` (Δτ = 1/(p s K)) every memory shift νΓ_i lands on a
+grid point, so the memory sums can be kept as running sums,
+S_i(τ) = S_i(τ − Γ_i) + w(τ − Γ_i), which makes each step O(1).
 
 Start of contact. The rods start far apart (τ₀ → ∞) with a uniformly
 distributed phase, so the contact starts at the first passage of the free
@@ -32,24 +34,19 @@ With this construction the discrete solution keeps every exact property of
 sec. 2.2 to rounding: ε = γ for q ≡ 0, ε ≡ 1 for γ = 1, ξ ≤ ε ≤ 1/ξ.
 
 Accuracy. The running maximum of a Brownian path sampled on a grid is biased
-low by O(√(Δτ/β)); in ε these errors largely cancel (the memory terms are
-biased the same way), but not entirely: for γ = 4/5 the bias of ⟨ε⟩ is
-a r^−½ + b r^−1 with the resolution r, a ≈ −0.03 for β ≤ 1 and −0.009 at
-β = 100 (b ≈ −0.13 to −0.2 for β ≥ 2): −1.0e-3 (β = 1) to −4.9e-4 (β = 100)
-at r = 800, and −5.4e-4 to −2.1e-4 at r = 3200 (paired benchmark,
-``benchmarks/``, README). As β → 0 the path rises by p + s within a time ~(p + s)²β around the
-maximum of q; when the chosen start is the grid maximum itself the plateau of
-w is zero and ε = 1/ξ exactly, an artefact of mass ≈ 0.2 √(Δτ/β) (measured
-for γ = 1/2 from β = 0.1 to 1e-3). :func:`default_resolution` therefore ties
-Δτ to β at small β: Δτ = β/1600, an atom of 0.2–0.8 % (below 1 %, tested).
+low by O(√(Δτ/β)); in ε these errors largely cancel (the memory terms are biased
+the same way), but not entirely: the bias of ⟨ε⟩ has a part ∝ √Δτ besides the
+one ∝ Δτ. As β → 0 the path rises by p + s within a time ~(p + s)²β around the
+maximum of q; when the chosen start is the grid maximum itself the plateau of w
+is zero and ε = 1/ξ exactly, an atom whose mass falls like √(Δτ/β). The default
+grid (:func:`~.grid.default_resolution`) therefore ties Δτ to β at small β. Both
+are measured in ``docs/memory-equation.md``.
 
 Cost. :func:`sample_exact` uses by default the refined scheme of
-:mod:`.refinement`: a coarse grid (about 20 points per unit τ) whose cells are
-split, as a tree, down to the requested resolution only where w can change.
-It returns the same fine-grid solution (bit for bit, tested) at a fraction of
-the work, and its cost grows only like r^0.35 where the noise is large, which
-is what makes Δτ = β/1600 affordable (5e3 collisions/s at β = 1e-3, γ = 4/5,
-r = 1.6e6); ``scheme="grid"`` evaluates every fine step.
+:mod:`.refinement`: a coarse grid whose cells are split, as a tree, down to the
+requested resolution only where w can change. It returns the same fine-grid
+solution (bit for bit, tested) at a fraction of the work, which is what makes the
+small-β default grid affordable; ``scheme="grid"`` evaluates every fine step.
 """
 
 from __future__ import annotations
@@ -64,11 +61,10 @@ import numpy as np
 
 from . import refinement
 from .bridges import bridge_step_sd, free_approach, periodic_bridge
-from .ratios import LengthRatio, parse_gamma
+from .grid import check_beta, coarse_grid, default_resolution, grid_spec
+from .ratios import parse_gamma
 
 __all__ = [
-    "GridSpec",
-    "coarse_grid",
     "collision_trajectory",
     "default_resolution",
     "grid_spec",
@@ -76,105 +72,9 @@ __all__ = [
     "solve_from_noise",
 ]
 
-#: Resolution (grid points per unit τ) used at β ≥ STEPS_PER_BETA / BASE_RESOLUTION.
-BASE_RESOLUTION = 1200
-#: Below that β the grid spacing is tied to β: Δτ = β / ``STEPS_PER_BETA``, which
-#: keeps the grid atom at ε = 1/ξ, ≈ 0.2 √(Δτ/β), below 1 % (README, tests).
-STEPS_PER_BETA = 1600.0
-#: Target coarse resolution of the refined scheme (grid points per unit τ).
-COARSE_RESOLUTION = 20
-#: Probability per entered node that the refined scheme skips a change of w.
-REFINEMENT_TOLERANCE = 1e-10
 #: Normal variates per chunk of samples (bounds the memory of one chunk: 16 MiB).
 _CHUNK_NORMALS = 1 << 21
 _MAX_CHUNK_SAMPLES = 1024
-
-
-class GridSpec:
-    """The time grid of one collision (see module docstring).
-
-    Attributes
-    ----------
-    ratio : LengthRatio
-    steps_per_slab : int
-        K; Δτ = 1/(p s K).
-    step : float
-        Δτ.
-    n_short, n_long : int
-        Grid steps in Γ₁ and Γ₂.
-    n_window : int
-        Grid steps in the collision window p + s.
-    """
-
-    __slots__ = ("ratio", "steps_per_slab", "step", "n_short", "n_long", "n_window")
-
-    def __init__(self, ratio: LengthRatio, steps_per_slab: int):
-        p, s = ratio
-        self.ratio = ratio
-        self.steps_per_slab = int(steps_per_slab)
-        self.step = 1.0 / (p * s * self.steps_per_slab)
-        self.n_short = p * (p + s) * self.steps_per_slab
-        self.n_long = s * (p + s) * self.steps_per_slab
-        self.n_window = p * s * (p + s) * self.steps_per_slab
-
-    @property
-    def resolution(self) -> int:
-        """Grid points per unit τ, p s K."""
-        return self.ratio.p * self.ratio.s * self.steps_per_slab
-
-    def __repr__(self) -> str:
-        return f"GridSpec(gamma={self.ratio}, resolution={self.resolution})"
-
-
-def default_resolution(gamma, beta) -> int:
-    """Grid resolution (points per unit τ) that :func:`sample_exact` uses by default.
-
-    ``BASE_RESOLUTION`` (1200) points per unit τ for β ≥ 4/3, and Δτ = β/1600
-    below (``STEPS_PER_BETA``), rounded up to a multiple of p s (so that every
-    memory shift is on the grid). For γ = 4/5 this keeps the bias of ⟨ε⟩
-    against the continuum between −3.8e-4 (β = 100) and about −8e-4 (β ≈ 1–2,
-    where the grid is coarsest relative to the noise; 800 points gave −9.4e-4
-    at β = 2), and the grid atom at ε = 1/ξ below 1 %; both are measured in
-    ``benchmarks/`` and the tests and documented in the README.
-    """
-    ratio = parse_gamma(gamma)
-    beta = _check_beta(beta)
-    if math.isinf(beta):
-        target = ratio.p * ratio.s
-    else:
-        target = max(BASE_RESOLUTION, math.ceil(STEPS_PER_BETA / beta))
-    unit = ratio.p * ratio.s
-    return int(unit * math.ceil(target / unit))
-
-
-def grid_spec(gamma, resolution) -> GridSpec:
-    """Validate ``resolution`` for ``gamma`` and return the grid."""
-    ratio = parse_gamma(gamma)
-    unit = ratio.p * ratio.s
-    if (
-        not isinstance(resolution, numbers.Integral)
-        or isinstance(resolution, bool)
-        or resolution < 1
-    ):
-        raise ValueError(f"resolution must be a positive integer (got {resolution!r})")
-    if resolution % unit:
-        lower = max(unit, unit * (resolution // unit))
-        raise ValueError(
-            f"resolution must be a multiple of p*s = {unit} for gamma = {ratio}, so that "
-            f"every memory shift ν Γ_i lands on the grid (got {resolution}; "
-            f"nearest allowed: {lower} or {lower + unit})"
-        )
-    return GridSpec(ratio, resolution // unit)
-
-
-def _check_beta(beta) -> float:
-    try:
-        value = float(beta)
-    except (TypeError, ValueError):
-        raise ValueError(f"beta must be a positive number (got {beta!r})") from None
-    if not value > 0:  # also catches NaN
-        raise ValueError(f"beta must be > 0 (got {beta!r}); use inf for cold baths")
-    return value
 
 
 def _check_n(n) -> int:
@@ -314,11 +214,14 @@ def _seed_children(seed, n_children):
     ]
 
 
-def _setup(gamma, beta, beta_long, resolution):
-    """Validate the physical arguments; return the grid and the bridges' step deviations."""
-    ratio = parse_gamma(gamma)
-    beta = _check_beta(beta)
-    beta_long = beta if beta_long is None else _check_beta(beta_long)
+def _parse(gamma, beta, beta_long):
+    """Parse the physical arguments once: (LengthRatio, β, β_long)."""
+    beta = check_beta(beta)
+    return parse_gamma(gamma), beta, beta if beta_long is None else check_beta(beta_long)
+
+
+def _grid(ratio, beta, beta_long, resolution):
+    """The fine grid and the bridges' step deviations (eq. 2.21) for parsed arguments."""
     if resolution is None:
         resolution = default_resolution(ratio, min(beta, beta_long))
     grid = grid_spec(ratio, resolution)
@@ -361,7 +264,7 @@ def solve_from_noise(gamma, beta, z_short, z_long, u, *, resolution, beta_long=N
     numpy.ndarray, shape (n,)
         ε per collision.
     """
-    grid, sd_short, sd_long = _setup(gamma, beta, beta_long, resolution)
+    grid, sd_short, sd_long = _grid(*_parse(gamma, beta, beta_long), resolution)
     z_short = np.ascontiguousarray(z_short, dtype=float)
     z_long = np.ascontiguousarray(z_long, dtype=float)
     u = np.ascontiguousarray(u, dtype=float)
@@ -400,8 +303,8 @@ def sample_exact(gamma, beta, n, *, seed, resolution=None, beta_long=None, threa
         ``threads`` and the first m of n samples equal those of a call with n = m.
     resolution : int, optional
         Grid points per unit τ, a multiple of p s; default
-        :func:`default_resolution` (β-dependent). This fixes the accuracy:
-        both schemes solve (2.18) on this grid.
+        :func:`~restitution.rods.grid.default_resolution` (β-dependent). This fixes
+        the accuracy: both schemes solve (2.18) on this grid.
     beta_long : float, optional
         E_tr / T_B⁽²⁾ for the longer rod when the two bath temperatures
         differ (the gas' "exact" rule); default ``beta``.
@@ -429,9 +332,7 @@ def sample_exact(gamma, beta, n, *, seed, resolution=None, beta_long=None, threa
         For γ not a ratio p/s of positive integers with p ≤ s, β ≤ 0 or NaN,
         n < 1, a resolution that is not a multiple of p s, or an unknown scheme.
     """
-    ratio = parse_gamma(gamma)
-    beta = _check_beta(beta)
-    beta_long = beta if beta_long is None else _check_beta(beta_long)
+    ratio, beta, beta_long = _parse(gamma, beta, beta_long)
     n = _check_n(n)
     if scheme not in _SOLVERS:
         raise ValueError(f"scheme must be one of {sorted(_SOLVERS)} (got {scheme!r})")
@@ -439,8 +340,7 @@ def sample_exact(gamma, beta, n, *, seed, resolution=None, beta_long=None, threa
         # Cold baths: q ≡ 0 and the collision is deterministic, ε = γ (sec. 2.2.2).
         _seed_children(seed, 1)  # validate the seed all the same
         return np.full(n, ratio.gamma)
-    grid, sd_short, sd_long = _setup(ratio, beta, beta_long, resolution)
-    solver = _SOLVERS[scheme](grid, sd_short, sd_long)
+    solver = _SOLVERS[scheme](*_grid(ratio, beta, beta_long, resolution))
     chunk = solver.chunk
     n_chunks = -(-n // chunk)
     children = _seed_children(seed, n_chunks)
@@ -492,11 +392,6 @@ class _RefinedSolver:
         self.factor = grid.steps_per_slab // self.coarse.steps_per_slab
         c = self.coarse
         self.chunk = max(1, min(_MAX_CHUNK_SAMPLES, _CHUNK_NORMALS // (c.n_short + c.n_long)))
-        # The bridge-maximum bound (module refinement): refine a cell unless
-        # P(max > level) ≤ tolerance, i.e. unless (L − a)(L − b) ≥ crit.
-        variance_rate = (sd_short**2 + sd_long**2) / grid.step
-        self.crit = -math.log(REFINEMENT_TOLERANCE) * variance_rate * c.step / 2
-        self.bridge_factor = refinement.bridge_factors(self.factor)
         self._local = threading.local()
 
     def draw(self, rng, n):
@@ -509,33 +404,16 @@ class _RefinedSolver:
 
     def solve(self, noise, m):
         z_short, z_long, u, keys = noise
-        c = self.coarse
-        work = getattr(self._local, "work", None)  # one set of work arrays per thread
-        if work is None:
-            work = refinement._work_arrays(c.n_short, c.n_long, self.factor)
-        out, _, self._local.work = refinement.solve_batch(
-            z_short[:m], z_long[:m], u[:m], keys[:m], self.sd_short, self.sd_long,
-            self.grid.step, self.factor, float(self.grid.ratio.period), self.crit,
-            self.bridge_factor, work,
+        grid = getattr(self._local, "grid", None)  # one set of work arrays per thread
+        if grid is None:
+            grid = refinement.refined_grid(self.grid)
+        out, _, self._local.grid = refinement.solve_batch(
+            z_short[:m], z_long[:m], u[:m], keys[:m], self.sd_short, self.sd_long, grid,
         )  # fmt: skip
         return out
 
 
 _SOLVERS = {"grid": _GridSolver, "refined": _RefinedSolver}
-
-
-def coarse_grid(grid) -> GridSpec:
-    """The coarse grid of the refined scheme: spacing near 1/``COARSE_RESOLUTION``.
-
-    Its steps per slab K_c divide the fine grid's K, so every coarse cell holds
-    a whole number of fine steps and the memory shifts stay on both grids.
-    """
-    unit = grid.ratio.p * grid.ratio.s
-    k_fine = grid.steps_per_slab
-    k_coarse = max(1, COARSE_RESOLUTION // unit)
-    while k_fine % k_coarse:
-        k_coarse -= 1
-    return GridSpec(grid.ratio, k_coarse)
 
 
 def collision_trajectory(gamma, beta, *, seed, resolution=None, beta_long=None):
@@ -556,7 +434,7 @@ def collision_trajectory(gamma, beta, *, seed, resolution=None, beta_long=None):
         (Σ_ν w(τ − νΓ_i) for i = 1, 2; NaN after the window), ``tau_star`` (absolute start of
         contact on the noise's grid), ``epsilon``, ``resolution``.
     """
-    grid, sd_short, sd_long = _setup(gamma, beta, beta_long, resolution)
+    grid, sd_short, sd_long = _grid(*_parse(gamma, beta, beta_long), resolution)
     ratio = grid.ratio
     chunk = _chunk_size(grid)
     rng = np.random.Generator(np.random.PCG64(_seed_children(seed, 1)[0]))

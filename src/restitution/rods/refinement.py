@@ -38,13 +38,29 @@ forward.
 from __future__ import annotations
 
 import math
+from typing import NamedTuple
 
 import numba
 import numpy as np
 
 from .bridges import free_approach, periodic_bridge
+from .grid import GridSpec, coarse_grid
 
-__all__ = ["counter_normal", "fill_all_phase_cells"]
+__all__ = [
+    "REFINEMENT_TOLERANCE",
+    "RefinedGrid",
+    "WorkArrays",
+    "counter_normal",
+    "critical_value",
+    "fill_all_phase_cells",
+    "refined_grid",
+    "solve_batch",
+    "solve_refined",
+    "work_arrays",
+]
+
+#: Probability per entered node that the refined scheme skips a change of w.
+REFINEMENT_TOLERANCE = 1e-10
 
 _GOLDEN = np.uint64(0x9E3779B97F4A7C15)
 _MIX1 = np.uint64(0xBF58476D1CE4E5B9)
@@ -136,7 +152,7 @@ def counter_normal(counter):
 LEAF = 8
 #: Depth of the explicit DFS stack (a cell of 2**60 fine steps would need 61).
 _STACK = 64
-#: The three sweeps of one collision (see :func:`_solve_refined`).
+#: The three sweeps of one collision (see :func:`solve_refined`).
 _TOP, _PASSAGE, _WINDOW = 0, 1, 2
 #: Sentinel time after the last change of w.
 _END = np.iinfo(np.int64).max
@@ -182,16 +198,79 @@ def _may_exceed(level, a, b, crit):
     return (level - a) * (level - b) < crit
 
 
+class WorkArrays(NamedTuple):
+    """Preallocated arrays of :func:`solve_refined` (one set per thread); :func:`work_arrays`."""
+
+    q_short: np.ndarray  # q₁ at the coarse points of its period
+    q_long: np.ndarray  # q₂ likewise
+    free: np.ndarray  # free approach F at the coarse points of one period p + s
+    stack_i: np.ndarray  # depth-first stack of nodes: (lo, hi, kind)
+    stack_x: np.ndarray  # … and their end values
+    point_i: np.ndarray  # the fine points of one leaf
+    point_x: np.ndarray
+    pointers: np.ndarray  # per memory term, its position in the list of changes of w
+    change_time: np.ndarray  # the list of changes of w: fine time …
+    change_w: np.ndarray  # … and the new value
+    w_coarse: np.ndarray  # w, Σw(τ − νΓ₁), Σw(τ − νΓ₂) at the coarse points
+    memory_short: np.ndarray
+    memory_long: np.ndarray
+
+
+class RefinedGrid(NamedTuple):
+    """What :func:`solve_refined` needs for one fine grid; built by :func:`refined_grid`."""
+
+    #: Δτ of the fine grid.
+    fine_step: float
+    #: Fine steps per coarse step, m.
+    factor: int
+    #: p + s, the period of q (sec. 2.2.3).
+    period: float
+    #: Δτ of the coarse grid, m Δτ.
+    coarse_step: float
+    #: −log of the tolerance of the bridge-maximum bound (``REFINEMENT_TOLERANCE``).
+    neg_log_tolerance: float
+    #: Leaf weights of :func:`bridge_factors`.
+    leaf_weights: np.ndarray
+    work: WorkArrays
+
+
+def refined_grid(grid: GridSpec, *, capacity=None) -> RefinedGrid:
+    """The refined scheme's bundle for a fine ``grid`` (coarse grid: :func:`.grid.coarse_grid`).
+
+    ``capacity`` bounds the changes of w per collision that the work arrays hold
+    (default as in :func:`work_arrays`; a caller that cannot solve again after an
+    overflow passes ``grid.n_window + 3``, one per fine point of the window).
+    """
+    coarse = coarse_grid(grid)
+    m = grid.steps_per_slab // coarse.steps_per_slab
+    work = work_arrays(coarse.n_short, coarse.n_long, m, capacity=capacity)
+    return RefinedGrid(grid.step, int(m), float(grid.ratio.period), coarse.step,
+                       -math.log(REFINEMENT_TOLERANCE), bridge_factors(m), work)  # fmt: skip
+
+
 @numba.njit(cache=True, nogil=True)
-def _solve_refined(zc_short, zc_long, u, key, sd_short, sd_long, fine_step, m, period, crit,
-                   factor, work):  # fmt: skip
+def critical_value(sd_short, sd_long, grid):
+    """The bridge-maximum bound's critical value for one coarse cell.
+
+    A coarse cell is entered unless P(max > level) ≤ tolerance, i.e. unless
+    (L − a)(L − b) ≥ crit = −log(tolerance) σ² Δ_c / 2, σ² = (σ₁² + σ₂²)/Δτ the
+    variance rate of q₁ + q₂ (σ_i the fine steps' standard deviations, eq. 2.21).
+    """
+    return (grid.neg_log_tolerance * (sd_short**2 + sd_long**2) / grid.fine_step
+            * grid.coarse_step / 2.0)  # fmt: skip
+
+
+@numba.njit(cache=True, nogil=True)
+def solve_refined(zc_short, zc_long, u, key, sd_short, sd_long, crit, grid):
     """ε of one collision on the refined grid (see module docstring).
 
-    ``crit`` is the bridge-maximum bound's critical value for one coarse cell,
-    ``factor`` the leaf weights of :func:`bridge_factors`, ``work`` the arrays of
-    :func:`_work_arrays`. Returns (ε, number of fine points visited, overflow):
-    ``overflow`` (with ε = NaN) if the list of changes of w in ``work`` is full;
-    the caller then solves again with a longer one (:func:`solve_batch`).
+    ``zc_short``, ``zc_long``: standard normals of the coarse bridges; ``u``: the
+    uniform phase of the start of contact; ``key``: the collision's 64-bit key of
+    the counter-based fine normals; ``sd_*``: standard deviations of one *fine*
+    step of q₁, q₂ (eq. 2.21); ``crit``: :func:`critical_value`; ``grid``: a
+    :class:`RefinedGrid`. Returns (ε, number of fine points visited, overflow):
+    ``overflow`` (with ε = NaN) if the list of changes of w in ``grid.work`` is
+    full; the caller then solves again with a longer one (:func:`solve_batch`).
 
     One loop runs three sweeps over coarse cells: ``_TOP`` finds the fine
     maximum of the free approach F over one period, ``_PASSAGE`` the first fine
@@ -204,8 +283,12 @@ def _solve_refined(zc_short, zc_long, u, key, sd_short, sd_long, fine_step, m, p
     the arrays passed to helpers, inlined or not, and that cost ~100 ns per
     fine point, ten times the work itself.
     """
+    fine_step = grid.fine_step
+    m = grid.factor
+    period = grid.period
+    factor = grid.leaf_weights
     (q1c, q2c, free_c, stack_i, stack_x, point_i, point_x, pointers, change_t, change_w,
-     w_c, s1_c, s2_c) = work  # fmt: skip
+     w_c, s1_c, s2_c) = grid.work  # fmt: skip
     n1c = zc_short.shape[0]
     n2c = zc_long.shape[0]
     npc = free_c.shape[0] - 1
@@ -488,8 +571,8 @@ def _solve_refined(zc_short, zc_long, u, key, sd_short, sd_long, fine_step, m, p
     return w - 1.0, visited, False
 
 
-def _work_arrays(n1c, n2c, m, capacity=None):
-    """Preallocated arrays of :func:`_solve_refined` for a coarse grid of n₁, n₂ cells.
+def work_arrays(n1c, n2c, m, capacity=None) -> WorkArrays:
+    """Preallocated arrays of :func:`solve_refined` for a coarse grid of n₁, n₂ cells.
 
     ``capacity`` bounds the number of changes of w in one collision; by default
     one per fine point of the window (never exceeded), at most 2**16.
@@ -498,7 +581,7 @@ def _work_arrays(n1c, n2c, m, capacity=None):
     shifts = npc // n1c + npc // n2c  # = s + p memory terms at most
     if capacity is None:
         capacity = min(npc * m + 3, 1 << 16)
-    return (
+    return WorkArrays(
         np.empty(n1c),
         np.empty(n2c),
         np.empty(npc + 1),
@@ -531,14 +614,12 @@ def bridge_factors(m):
 
 
 @numba.njit(cache=True, nogil=True)
-def _solve_refined_batch(zc_short, zc_long, u, keys, sd_short, sd_long, fine_step, m, period,
-                         crit, factor, work, out, visited, first):  # fmt: skip
-    """Solve rows first, first + 1, … until one overflows ``work``; return that row (or n)."""
+def _solve_refined_batch(zc_short, zc_long, u, keys, sd_short, sd_long, crit, grid, out, visited,
+                         first):  # fmt: skip
+    """Solve rows first, first + 1, … until one overflows the work arrays; return it (or n)."""
     for r in range(first, out.shape[0]):
-        eps, count, overflow = _solve_refined(
-            zc_short[r], zc_long[r], u[r], keys[r], sd_short, sd_long, fine_step, m, period,
-            crit, factor, work,
-        )  # fmt: skip
+        eps, count, overflow = solve_refined(zc_short[r], zc_long[r], u[r], keys[r], sd_short,
+                                             sd_long, crit, grid)  # fmt: skip
         if overflow:
             return r
         out[r] = eps
@@ -546,27 +627,27 @@ def _solve_refined_batch(zc_short, zc_long, u, keys, sd_short, sd_long, fine_ste
     return out.shape[0]
 
 
-def solve_batch(zc_short, zc_long, u, keys, sd_short, sd_long, fine_step, m, period, crit,
-                factor, work):  # fmt: skip
+def solve_batch(zc_short, zc_long, u, keys, sd_short, sd_long, grid):
     """ε and fine points visited for every row of the coarse noise.
 
-    ``work`` (:func:`_work_arrays`) is replaced by one with twice the capacity
-    whenever a collision overflows it, and that collision solved again (the
-    result is a pure function of its noise). Returns (ε, visited, work).
+    The work arrays of ``grid`` (a :class:`RefinedGrid`) are replaced by ones with
+    twice the capacity whenever a collision overflows them, and that collision is
+    solved again (the result is a pure function of its noise). Returns
+    (ε, visited, grid), the last with the work arrays finally used.
     """
     n = zc_short.shape[0]
     out = np.empty(n)
     visited = np.empty(n, dtype=np.int64)
+    crit = critical_value(sd_short, sd_long, grid)
     first = 0
     while True:
-        first = _solve_refined_batch(
-            zc_short, zc_long, u, keys, sd_short, sd_long, fine_step, m, period, crit, factor,
-            work, out, visited, first,
-        )  # fmt: skip
+        first = _solve_refined_batch(zc_short, zc_long, u, keys, sd_short, sd_long, crit, grid,
+                                     out, visited, first)  # fmt: skip
         if first == n:
-            return out, visited, work
+            return out, visited, grid
         n1c, n2c = zc_short.shape[1], zc_long.shape[1]
-        work = _work_arrays(n1c, n2c, m, capacity=2 * work[-1].shape[0])
+        capacity = 2 * grid.work.change_time.shape[0]
+        grid = grid._replace(work=work_arrays(n1c, n2c, grid.factor, capacity=capacity))
 
 
 @numba.njit(cache=True, nogil=True)

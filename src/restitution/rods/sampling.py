@@ -17,13 +17,15 @@ from __future__ import annotations
 
 import math
 import numbers
+from typing import NamedTuple
 
 import numba
 import numpy as np
 
-from .analytic import cdf_and_pdf, prepare
+from .analytic import N_THETA, FormKernel, cdf_and_pdf, check_density, prepare
 
-__all__ = ["QuantileTable", "build_table", "invert_cdf", "sample_analytic"]
+__all__ = ["QuantileTable", "TableKernel", "build_table", "idle_table_kernel", "invert_cdf",
+           "sample_analytic", "table_draw"]  # fmt: skip
 
 
 @numba.njit(cache=True, nogil=True)
@@ -69,41 +71,77 @@ def _fill_table(log_beta, u_nodes, form, theta, xi, c, gamma, values):
             values[i, j] = invert_cdf(min(u_nodes[j], 1.0 - 1e-16), beta, form, theta, xi, c, gamma)
 
 
+class TableKernel(NamedTuple):
+    """What :func:`table_draw` needs of a :class:`QuantileTable`; built by its ``kernel``.
+
+    A named tuple, so that numba compiles one kernel for every table and the
+    gas' event loop can carry it as one argument.
+    """
+
+    #: First node in log β, and 1/spacing of the (uniform) log β grid.
+    log_beta0: float
+    inv_dlog_beta: float
+    n_beta: int
+    #: The u grid, uniform within segments: their ends, 1/spacing, cells, first node.
+    seg_end: np.ndarray
+    seg_inv_du: np.ndarray
+    seg_cells: np.ndarray
+    seg_first: np.ndarray
+    #: ε at the nodes, shape (n_beta, n_u).
+    values: np.ndarray
+    #: The analytic form, for inversion outside the table's β range.
+    form: FormKernel
+
+
 @numba.njit(cache=True, nogil=True, inline="always")
-def table_draw(u, beta, log_beta0, inv_dlog_beta, n_beta, seg_end, seg_inv_du, seg_cells,
-               seg_first, values, form, theta, xi, c, gamma):  # fmt: skip
-    """One ε from the table; inversion outside its β range. Returns (ε, used_table)."""
+def table_draw(u, beta, table):
+    """One ε = D_β⁻¹(u) from a :class:`TableKernel`; inversion outside its β range.
+
+    Returns (ε, used_table).
+    """
+    form = table.form
     if math.isinf(beta):
-        return gamma, True
+        return form.gamma, True
     if not beta > 0.0:
-        return invert_cdf(u, beta, form, theta, xi, c, gamma), False
-    s = (math.log(beta) - log_beta0) * inv_dlog_beta
-    if s < 0.0 or s > n_beta - 1:
-        return invert_cdf(u, beta, form, theta, xi, c, gamma), False
-    i = min(int(s), n_beta - 2)
+        return invert_cdf(u, beta, form.code, form.theta, form.xi, form.c, form.gamma), False
+    s = (math.log(beta) - table.log_beta0) * table.inv_dlog_beta
+    if s < 0.0 or s > table.n_beta - 1:
+        return invert_cdf(u, beta, form.code, form.theta, form.xi, form.c, form.gamma), False
+    i = min(int(s), table.n_beta - 2)
     w = s - i
     # The u grid is uniform within segments, finer towards u = 0 and 1.
+    seg_end = table.seg_end
     k = 0
     while k < seg_end.shape[0] - 1 and u >= seg_end[k]:
         k += 1
     start = seg_end[k - 1] if k > 0 else 0.0
-    r = (u - start) * seg_inv_du[k]
-    jj = min(int(r), seg_cells[k] - 1)
+    r = (u - start) * table.seg_inv_du[k]
+    jj = min(int(r), table.seg_cells[k] - 1)
     t = r - jj
-    j = seg_first[k] + jj
+    j = table.seg_first[k] + jj
+    values = table.values
     e0 = values[i, j] + t * (values[i, j + 1] - values[i, j])
     e1 = values[i + 1, j] + t * (values[i + 1, j + 1] - values[i + 1, j])
     return e0 + w * (e1 - e0), True
 
 
+def idle_table_kernel() -> TableKernel:
+    """A :class:`TableKernel` of the right types that nothing draws from.
+
+    For kernels compiled once for every collision rule (the gas' event loop),
+    where a rule that does not sample still needs a value of this type.
+    """
+    no_cells = np.zeros(1, dtype=np.int64)
+    form = FormKernel(0, (1.0,) * N_THETA, 0.5, 0.5, 0.5)
+    return TableKernel(0.0, 1.0, 2, np.ones(1), np.ones(1), no_cells, no_cells, np.zeros((2, 2)),
+                       form)  # fmt: skip
+
+
 @numba.njit(cache=True, nogil=True)
-def _table_many(u, beta, log_beta0, inv_dlog_beta, n_beta, seg_end, seg_inv_du, seg_cells,
-                seg_first, values, form, theta, xi, c, gamma, out):  # fmt: skip
+def _table_many(u, beta, table, out):
     fallbacks = 0
     for k in range(u.shape[0]):
-        out[k], used = table_draw(u[k], beta[k], log_beta0, inv_dlog_beta, n_beta, seg_end,
-                                  seg_inv_du, seg_cells, seg_first, values, form, theta, xi,
-                                  c, gamma)  # fmt: skip
+        out[k], used = table_draw(u[k], beta[k], table)
         fallbacks += not used
     return fallbacks
 
@@ -131,11 +169,17 @@ class QuantileTable:
                  params=None):  # fmt: skip
         self.gamma, self.a, self.b, self.form = gamma, float(a), float(b), form
         self.params = {k: float(v) for k, v in (params or {}).items()}
-        self.kernel_args = prepare(gamma, a, b, form, self.params)
+        self.form_kernel = prepare(gamma, a, b, form, self.params)
         self.log_beta = np.asarray(log_beta, dtype=float)
         self.segments = tuple(np.asarray(x) for x in segments)
         self.values = np.ascontiguousarray(values, dtype=float)
         self.max_cdf_error = float(max_cdf_error)
+        lb = self.log_beta
+        ends, inv_du, cells, first = self.segments
+        self.kernel = TableKernel(float(lb[0]), float(1.0 / (lb[1] - lb[0])), int(lb.size),
+                                  ends.astype(float), inv_du.astype(float),
+                                  cells.astype(np.int64), first.astype(np.int64), self.values,
+                                  self.form_kernel)  # fmt: skip
 
     @property
     def beta_range(self):
@@ -146,9 +190,7 @@ class QuantileTable:
         u = np.ascontiguousarray(u, dtype=float).ravel()
         beta = np.ascontiguousarray(np.broadcast_to(beta, u.shape), dtype=float)
         out = np.empty(u.size)
-        lb = self.log_beta
-        fallbacks = _table_many(u, beta, lb[0], 1.0 / (lb[1] - lb[0]), lb.size, *self.segments,
-                                self.values, *self.kernel_args, out)  # fmt: skip
+        fallbacks = _table_many(u, beta, self.kernel, out)
         return out, int(fallbacks)
 
     def cdf_error(self, n_check, *, seed=0):
@@ -203,8 +245,15 @@ def build_table(gamma, a, b, *, form="thesis", beta_min=1e-3, beta_max=1e4, n_be
     """Tabulate ε(u; β) (see :class:`QuantileTable`) and measure its CDF error.
 
     ``form`` and ``**params`` as in :func:`restitution.rods.analytic_pdf`.
+
+    Raises
+    ------
+    ValueError
+        For parameters where the form is not a density (:func:`.analytic.check_density`).
     """
-    code, theta, xi, c, g = prepare(gamma, a, b, form, params)
+    form_kernel = prepare(gamma, a, b, form, params)
+    check_density(form_kernel, form)
+    code, theta, xi, c, g = form_kernel
     if not 0 < beta_min < beta_max:
         raise ValueError(f"need 0 < beta_min < beta_max (got {beta_min}, {beta_max})")
     log_beta = np.linspace(math.log(beta_min), math.log(beta_max), int(n_beta))
@@ -241,8 +290,17 @@ def sample_analytic(gamma, beta, n, a, b, *, seed, form="thesis", method="invert
     Returns
     -------
     numpy.ndarray, shape (n,)
+
+    Raises
+    ------
+    ValueError
+        For parameters where the form is not a probability density (positivity
+        (2.40) fails somewhere for 1e-3 ≤ β ≤ 1e4, :func:`.analytic.check_density`),
+        n < 1, β < 0 or NaN, or an unknown method.
     """
-    code, theta, xi, c, g = prepare(gamma, a, b, form, params)
+    form_kernel = prepare(gamma, a, b, form, params)
+    check_density(form_kernel, form)
+    code, theta, xi, c, g = form_kernel
     if not isinstance(n, numbers.Integral) or isinstance(n, bool) or n < 1:
         raise ValueError(f"n must be an integer >= 1 (got {n!r})")
     beta = np.asarray(beta, dtype=float)
