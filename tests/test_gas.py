@@ -107,12 +107,23 @@ def test_exact_rule_runs_and_conserves_energy():
     ("kwargs", "match"),
     [({"n_particles": 101}, "even"), ({"rule": "magic"}, "rule"), ({"n_modes": 0}, "n_modes"),
      ({"t_max": -1.0}, "t_max"), ({"rule": "approximate"}, "pbeta"),
-     ({"damping_time": 0.0}, "damping_time"), ({"initial": "hot"}, "initial")],
+     ({"damping_time": 0.0}, "damping_time"), ({"initial": "hot"}, "initial"),
+     ({"epsilon": 1.5}, "epsilon must be in"), ({"epsilon": 0.0}, "epsilon must be in")],
 )  # fmt: skip
 def test_bad_arguments(kwargs, match):
     args = {"n_particles": 100, "rule": "constant", "t_max": 1.0, "seed": 0} | kwargs
     with pytest.raises(ValueError, match=match):
         simulate(args.pop("n_particles"), **args)
+
+
+def test_constant_epsilon_above_one_would_make_baths_negative():
+    """Why ε > 1 is refused: one collision at ε = 1.5 with cold baths gives
+    T_B' = (1 − ε²) E_tr / (2 N_mod) < 0 (eq. 3.5), which the refusal prevents."""
+    e_tr, n_modes, eps = 0.5, 10, 1.5
+    assert (1 - eps**2) * e_tr / (2 * n_modes) < 0
+    ds = simulate(100, rule="constant", epsilon=1.0, t_max=5.0, seed=0)  # the bound is allowed
+    assert ds.attrs["n_collisions"] > 0
+    assert ds.bath_temperature_mean.values.max() == 0.0  # elastic: the baths stay cold
 
 
 def test_cluster_count_on_the_ring():

@@ -324,3 +324,22 @@ def test_bad_parameters(kwargs, match):
 def test_bad_form_parameters(kwargs, match):
     with pytest.raises(ValueError, match=match):
         analytic_pdf(1.0, 1.0, GAMMA, 1.0, 1.0, **kwargs)
+
+
+def test_nan_epsilon_gives_nan():
+    p = analytic_pdf([0.5, np.nan], 1.0, GAMMA, 1.0, 1.0)
+    assert p[0] > 0 and np.isnan(p[1])
+    assert np.isnan(analytic_pdf(np.nan, 1.0, GAMMA, 1.0, 1.0))
+    assert np.isnan(analytic_cdf(np.nan, 1.0, GAMMA, 1.0, 1.0))
+
+
+@pytest.mark.parametrize(("a", "b"), [(-1.0, 40.0), (2.0, 0.7)], ids=["a<0", "a/b large"])
+def test_samplers_refuse_parameters_that_give_no_density(a, b):
+    """Where positivity (2.40) fails the samplers refuse, with the place named."""
+    eps = np.linspace(XI, 1 / XI, 601)
+    assert analytic_pdf(eps, 1e4, GAMMA, a, b).min() < 0  # the refusal is not vacuous
+    with pytest.raises(ValueError, match="not a probability density.*beta"):
+        sample_analytic(GAMMA, 1.0, 10, a, b, seed=0)
+    with pytest.raises(ValueError, match="not a probability density"):
+        build_table(GAMMA, a, b, n_check=0)
+    sample_analytic(GAMMA, 1.0, 10, 1.0, 40.0, seed=0)  # a density: accepted
