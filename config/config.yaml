@@ -8,9 +8,8 @@ pbeta:
   gammas: ["4/5", "1/2", "1"]
   beta: {min: 0.1, max: 100.0, count: 16}   # log-spaced
   samples_per_beta: 100000
-  # Points per unit tau, at least. 3200 keeps the bias of <eps> at -2e-4 (beta = 100) to
-  # -6e-4 (beta <= 1) (README), 1-2x the statistical error of 10^5 samples at beta >= 10;
-  # below beta = 0.5 the default delta tau = beta/1600 is finer and used.
+  # Grid points per unit tau, at least: where the solver's default grid is finer (small
+  # beta) that is used (resolutions: restitution.rods.grid; bias: docs/memory-equation.md).
   resolution: 3200
   bins: 140
   stability_grid: 25                         # (a, b) map of the analytic form
@@ -19,7 +18,7 @@ pbeta:
     gamma: "4/5"
     betas: [0.1, 0.3, 1.0, 2.0, 3.0, 10.0, 100.0]
     # Paired with the reference (same noise); the bias against the continuum is fitted as
-    # a r^-1/2 + b r^-1 on r >= 200 (README). 30 000 pairs resolve ~1e-4 at beta >= 1.
+    # a r^-1/2 + b r^-1 on r >= 200 (docs/memory-equation.md).
     resolutions: [40, 100, 200, 400, 600, 800, 1600, 3200]
     samples: 30000
     sampler_samples: 20000
@@ -32,8 +31,8 @@ pbeta:
 gas:
   # Ch. 3: N rods on a ring, types alternating (length ratio gamma, masses 1+gamma, 1+1/gamma).
   gamma: "4/5"
-  n_modes: 10             # N_mod (not stated in the thesis): bath holds 20/21 of the energy
-  exact_resolution: 400   # points per unit tau of the exact rule (bias <eps> -0.8e-3..-1.5e-3, README)
+  n_modes: 10             # N_mod, not stated in the thesis (docs/findings.md)
+  exact_resolution: 400   # points per unit tau of the exact rule (its bias: docs/memory-equation.md)
   pbeta_form: thesis      # analytic p_beta of the approximate rule: thesis (2.68) or generalised
   pbeta_ks_threshold: 0.05  # record the collisions at beta where the form's KS exceeds this
   benchmark_sizes: [100, 1000, 10000, 100000]   # event loop: tree vs O(N) scan
@@ -44,12 +43,11 @@ gas:
     constant_10k:    {rule: constant, n_particles: 10000, t_max: 1.0e+5, initial: cold}
     approximate_10k: {rule: approximate, n_particles: 10000, t_max: 1.0e+6, initial: cold,
                       snapshot_times: [14000, 20000]}
-    # The thesis' clustered cooling (Figs. 3.3-3.7) looks like N_mod >~ 100 (README): the
-    # same scenes at N_mod = 100, with the approximate rule (the ensemble shows it agrees
-    # with the exact one at 1/50 of the cost).
+    # The cluster scenes of Figs. 3.3-3.7 at N_mod = 100, with the approximate rule (why:
+    # docs/findings.md, N_mod; the ensemble compares the two rules, docs/gas.md).
     clusters_10k:    {rule: approximate, n_particles: 10000, t_max: 1.0e+5, initial: cold,
                       n_modes: 100, snapshot_times: [14000, 20000, 100000]}
-    # Damping time: ~40 mean free times at unit temperature (not stated in the thesis).
+    # Damping time, not stated in the thesis (docs/gas.md).
     damped_1k:       {rule: approximate, n_particles: 1000, t_max: 1.0e+6, initial: cold,
                       damping_time: 100.0}
   n_modes_sweep: {values: [1, 10, 100], rule: approximate, n_particles: 1000, t_max: 1.0e+4}
@@ -64,10 +62,9 @@ dsf:
   sample_interval: 1.0
   segments: 10
   sound:
-    # Time-domain fit of F(k, t) (gas/brillouin.py). k_max keeps the modes n <= 25 at
-    # N = 10^4, where k times the mean free path (~2) is below 0.03 and the dispersion of
-    # omega_s/k is below the noise; a mode counts only if the run spans >= min_periods of
-    # its periods. blocks: batch means for the per-k errors.
+    # Time-domain fit of F(k, t) (gas/brillouin.py): modes up to k_max (units N/L), each
+    # only if the run spans >= min_periods of its periods; fit window fit_periods periods;
+    # blocks: batch means for the per-k errors (docs/structure-factor.md).
     k_max: 0.016
     fit_periods: 6
     min_periods: 10

@@ -7,7 +7,7 @@ from scipy import stats
 from restitution.gas import simulate
 from restitution.gas.benchmark import DEFAULT_PBETA
 
-PBETA = DEFAULT_PBETA  # the γ = 4/5 thesis-form fit of the default run (README)
+PBETA = DEFAULT_PBETA  # the γ = 4/5 thesis-form fit of the default run
 
 
 @pytest.fixture(scope="module")

@@ -38,7 +38,7 @@ def _ft(z, y, a, b, form, params):
 
 
 def test_public_names():
-    """The contract names of the issue are importable from restitution.rods."""
+    """The public contract names are importable from restitution.rods."""
     for name in ("sample_exact", "analytic_pdf", "analytic_cdf", "sample_analytic",
                  "fit_analytic", "collision_trajectory"):  # fmt: skip
         assert callable(getattr(rods, name)), name

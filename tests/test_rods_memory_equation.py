@@ -96,7 +96,7 @@ def test_high_temperature_limit_uniform():
     """β → 0: ε is uniform on [ξ, 1/ξ] (App. A.4). KS test at β = 1e-5, 1000 samples.
 
     The limit needs (p + s)² β ≪ 1: at β = 1e-3 (and still at 1e-4, near 1/ξ) the
-    γ = 4/5 distribution is measurably non-uniform at every resolution (README).
+    γ = 4/5 distribution is measurably non-uniform at every resolution (docs/findings.md).
     The grid also leaves an atom at ε = 1/ξ (starts at the grid maximum, zero
     plateau) of mass ∝ √(Δτ/β), which takes its weight from just below 1/ξ; so the
     KS test is on ε < 1/ξ − 1, and the atom is bounded here and shown to shrink below.
@@ -110,7 +110,7 @@ def test_high_temperature_limit_uniform():
 
 
 def test_high_temperature_limit_uniform_default_resolution():
-    """The issue's stability test: at β = 1e-3, 4000 samples from
+    """The stability test at small β: at β = 1e-3, 4000 samples from
     ``sample_exact(..., resolution=None)`` pass a KS test against the uniform law on
     [ξ, 1/ξ] (p > 1e-3), for γ = 1/2 (p + s = 3, where App. A.4's limit is reached).
 
@@ -126,7 +126,7 @@ def test_high_temperature_limit_uniform_default_resolution():
 def test_high_temperature_limit_is_slow_for_four_fifths():
     """For γ = 4/5 the law of (2.18) at β = 1e-3 is still far from uniform, at any grid:
     the KS distance to the uniform law is ≈ 0.16 at the default (r = 1.6e6) and at four
-    times that, with hardly any atom: physics, not discretisation (README). The mean
+    times that, with hardly any atom: physics, not discretisation (docs/findings.md). The mean
     approaches the uniform law's (ξ + 1/ξ)/2 = 4.06 from below as β falls."""
     uniform = stats.uniform(loc=1 / 8, scale=8 - 1 / 8).cdf
     default = sample_exact("4/5", 1e-3, 1500, seed=22)

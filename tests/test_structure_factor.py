@@ -10,6 +10,7 @@ from restitution.gas import (
     simulate,
     static_structure_factor,
 )
+from restitution.gas.benchmark import DEFAULT_PBETA
 from restitution.gas.brillouin import (
     adiabatic_sound_speed,
     fit_sound_modes,
@@ -17,8 +18,7 @@ from restitution.gas.brillouin import (
     sound_speed,
 )
 
-# The thesis' form with a, b near their fit to the gamma = 4/5 Monte-Carlo (README).
-PBETA = {"form": "thesis", "a": 3.222, "b": 40.27}
+PBETA = DEFAULT_PBETA  # the γ = 4/5 thesis-form fit of the default run
 
 
 @pytest.fixture(scope="module")

@@ -5,6 +5,7 @@ repository's own ``results/`` and ``.snakemake/`` are never touched.
 """
 
 import json
+import shutil
 import subprocess
 import sys
 import textwrap
@@ -17,14 +18,9 @@ from restitution.io import read_dataset
 pytestmark = pytest.mark.workflow
 
 REPO = Path(__file__).resolve().parents[1]
-SNAKEFILE = REPO / "Snakefile"
-SMOKE_CONFIG = REPO / "config" / "smoke.yaml"
+SNAKEFILE = REPO / "workflow" / "Snakefile"
+SMOKE_CONFIG = REPO / ".test" / "config" / "config.yaml"
 PROVENANCE = ("restitution_version", "git_revision", "config", "seed")
-
-needs_smoke_config = pytest.mark.skipif(
-    not SMOKE_CONFIG.exists(),
-    reason=f"{SMOKE_CONFIG.relative_to(REPO)} does not exist yet (it arrives with the ch. 2 stage)",
-)
 
 
 def snakemake(*args, workdir, snakefile=SNAKEFILE, timeout=3600):
@@ -46,33 +42,34 @@ def output_of(completed):
     return f"--- stdout ---\n{completed.stdout}\n--- stderr ---\n{completed.stderr}"
 
 
+def smoke_workdir(path):
+    """A working directory laid out like .test/: config/config.yaml is the smoke config,
+    so that ``--directory`` alone selects it, as ``snakemake --directory .test`` does."""
+    (path / "config").mkdir(parents=True, exist_ok=True)
+    shutil.copy(SMOKE_CONFIG, path / "config" / "config.yaml")
+    return path
+
+
 @pytest.fixture(scope="module")
 def smoke_run(tmp_path_factory):
-    if not SMOKE_CONFIG.exists():
-        pytest.skip(f"{SMOKE_CONFIG} does not exist yet")
-    workdir = tmp_path_factory.mktemp("smoke")
-    completed = snakemake(
-        "--configfile", str(SMOKE_CONFIG), "--cores", "2", "--quiet", workdir=workdir
-    )
+    workdir = smoke_workdir(tmp_path_factory.mktemp("smoke"))
+    completed = snakemake("--cores", "2", "--quiet", workdir=workdir)
     return workdir, completed
 
 
-@needs_smoke_config
 def test_smoke_run_succeeds(smoke_run):
     _, completed = smoke_run
     assert completed.returncode == 0, output_of(completed)
 
 
-@needs_smoke_config
 def test_second_dry_run_has_nothing_to_do(smoke_run):
     workdir, completed = smoke_run
     assert completed.returncode == 0, output_of(completed)
-    again = snakemake("--configfile", str(SMOKE_CONFIG), "--cores", "2", "-n", workdir=workdir)
+    again = snakemake("--cores", "2", "-n", workdir=workdir)
     assert again.returncode == 0, output_of(again)
     assert "Nothing to be done" in again.stdout + again.stderr, output_of(again)
 
 
-@needs_smoke_config
 def test_every_result_has_provenance(smoke_run):
     workdir, completed = smoke_run
     assert completed.returncode == 0, output_of(completed)
@@ -86,7 +83,6 @@ def test_every_result_has_provenance(smoke_run):
         json.loads(ds.attrs["seed"])
 
 
-@needs_smoke_config
 def test_fit_has_every_form_and_the_gas_records_its_coverage(smoke_run):
     """fit_<p>-<s>.nc holds each form's parameters and per-beta KS; approximate gas runs
     record how their collisions fall against it (fractions that add up to 1)."""
@@ -108,7 +104,6 @@ def test_fit_has_every_form_and_the_gas_records_its_coverage(smoke_run):
     assert ds.attrs["pbeta_form"] == "thesis"
 
 
-@needs_smoke_config
 def test_figures_come_as_png_and_pdf(smoke_run):
     workdir, completed = smoke_run
     assert completed.returncode == 0, output_of(completed)
@@ -118,7 +113,6 @@ def test_figures_come_as_png_and_pdf(smoke_run):
     assert pngs == pdfs, f"figures lacking a twin: {sorted(map(str, pngs ^ pdfs))}"
 
 
-@needs_smoke_config
 def test_no_temporary_files_left(smoke_run):
     workdir, completed = smoke_run
     assert completed.returncode == 0, output_of(completed)
@@ -126,7 +120,6 @@ def test_no_temporary_files_left(smoke_run):
     assert leftovers == []
 
 
-@needs_smoke_config
 @pytest.mark.parametrize(
     ("extra_args", "overlay", "key"),
     [
@@ -138,13 +131,12 @@ def test_no_temporary_files_left(smoke_run):
     ids=["negative-seed", "misspelled-top-level-key", "misspelled-nested-key", "too-few-bins"],
 )
 def test_bad_config_stops_before_any_job(tmp_path, extra_args, overlay, key):
-    configfiles = [str(SMOKE_CONFIG)]
+    smoke_workdir(tmp_path)
+    configfiles = []
     if overlay is not None:
         (tmp_path / "overlay.yaml").write_text(overlay)
-        configfiles.append(str(tmp_path / "overlay.yaml"))
-    completed = snakemake(
-        "--configfile", *configfiles, *extra_args, "--cores", "1", workdir=tmp_path
-    )
+        configfiles = ["--configfile", str(tmp_path / "overlay.yaml")]
+    completed = snakemake(*configfiles, *extra_args, "--cores", "1", workdir=tmp_path)
     assert completed.returncode != 0, output_of(completed)
     assert key in completed.stdout + completed.stderr, output_of(completed)
     assert not (tmp_path / "results").exists(), "a job ran despite the bad config"
@@ -156,6 +148,7 @@ def test_common_helpers(tmp_path):
     snakefile.write_text(
         textwrap.dedent(
             f"""
+            configfile: {str(SMOKE_CONFIG)!r}
             config["run_name"] = "probe"
 
             include: {str(REPO / "workflow" / "rules" / "common.smk")!r}
@@ -166,8 +159,9 @@ def test_common_helpers(tmp_path):
             assert gamma_tag("1") == "1-1"
             assert gamma_from_tag("4-5") == "4/5"
             assert gamma_from_tag("4", "5") == "4/5"
-            assert gamma_from_tag("1-1") == "1"
-            for bad in ["0.8", "4/0", "a/b", ""]:
+            assert gamma_from_tag("8-10") == "4/5"
+            assert gamma_from_tag("1-1") == "1/1"
+            for bad in ["0.8", "4/0", "a/b", "", "5/4"]:
                 try:
                     gamma_tag(bad)
                 except ValueError:
@@ -202,3 +196,24 @@ def test_common_helpers(tmp_path):
     results = tmp_path / "results" / "probe"
     assert sorted(p.name for p in results.iterdir()) == ["a.txt", "g_4-5.txt", "late.txt"]
     assert (results / "g_4-5.txt").read_text().strip() == "4/5"
+
+
+def test_lint_finds_nothing_but_the_environment_suggestion():
+    """``snakemake --lint`` reports only its per-rule conda/container suggestion (the
+    environment is environment.txt, by design)."""
+    completed = snakemake("--lint", workdir=REPO)
+    text = completed.stdout + completed.stderr
+    lints = {line.strip() for line in text.splitlines() if line.strip().startswith("* ")}
+    assert lints, output_of(completed)  # the linter ran and printed its usual suggestion
+    assert lints == {"* Specify a conda environment or container for each rule.:"}, text
+
+
+def test_default_profile_is_applied_without_a_flag(tmp_path):
+    """Started from the repository root with no -s and no profile flag, Snakemake finds
+    workflow/Snakefile and applies workflow/profiles/default next to it."""
+    workdir = smoke_workdir(tmp_path)
+    argv = [sys.executable, "-m", "snakemake", "-n", "--quiet", "rules", "-d", str(workdir)]
+    completed = subprocess.run(argv, cwd=REPO, capture_output=True, text=True, timeout=600,
+                               check=False)  # fmt: skip
+    assert completed.returncode == 0, output_of(completed)
+    assert "workflow/profiles/default" in completed.stdout + completed.stderr, output_of(completed)

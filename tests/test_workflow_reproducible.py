@@ -1,5 +1,6 @@
 """Running a rule twice with the same config and seed gives identical numbers."""
 
+import shutil
 import subprocess
 import sys
 from pathlib import Path
@@ -14,10 +15,12 @@ pytestmark = pytest.mark.workflow
 
 
 def _run(workdir, *extra):
+    (workdir / "config").mkdir(exist_ok=True)
+    shutil.copy(REPO / ".test" / "config" / "config.yaml", workdir / "config" / "config.yaml")
     # The target goes first: --quiet and --forcerun take optional/multiple values.
     cmd = [sys.executable, "-m", "snakemake", "results/smoke/pbeta/mc_4-5.nc",
-           "-s", str(REPO / "Snakefile"), "--configfile", str(REPO / "config" / "smoke.yaml"),
-           "--directory", str(workdir), "--cores", "2", "--quiet", "all", *extra]  # fmt: skip
+           "-s", str(REPO / "workflow" / "Snakefile"), "--directory", str(workdir),
+           "--cores", "2", "--quiet", "all", *extra]  # fmt: skip
     subprocess.run(cmd, check=True, capture_output=True, text=True, timeout=600)
 
 

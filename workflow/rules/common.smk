@@ -1,8 +1,8 @@
 # Helpers shared by every stage. Included first by workflow/Snakefile.
 
 import os
-import re
-from math import gcd
+
+from restitution.rods.ratios import parse_gamma, parse_gamma_tag
 
 RUN = config["run_name"]
 RESULTS = f"results/{RUN}"
@@ -58,37 +58,119 @@ def all_targets(wildcards=None):
     return targets
 
 
-_GAMMA_RE = re.compile(r"^\s*(\d+)(?:\s*/\s*(\d+))?\s*$")
-
-
-def _reduced(p, s, given):
-    if s == 0:
-        raise ValueError(f"gamma {given!r} has a zero denominator; write it as 'p/s' with s > 0")
-    g = gcd(p, s) or 1
-    return p // g, s // g
-
-
-def gamma_tag(gamma_str):
+def gamma_tag(gamma):
     """File-name tag "p-s" of a length ratio given as "p/s" or "p" (reduced: "8/10" -> "4-5")."""
-    match = _GAMMA_RE.match(str(gamma_str))
-    if match is None:
-        raise ValueError(f"gamma {gamma_str!r} is not of the form 'p/s' or 'p' (e.g. '4/5', '1')")
-    p, s = _reduced(int(match[1]), int(match[2] or 1), gamma_str)
-    return f"{p}-{s}"
+    return parse_gamma(gamma).tag
 
 
 def gamma_from_tag(p, s=None):
-    """Inverse of gamma_tag: "4-5" (or p="4", s="5" from wildcards) -> "4/5"; "1-1" -> "1"."""
-    given = p if s is None else f"{p}-{s}"
-    if s is None:
-        parts = str(p).split("-")
-        if len(parts) != 2:
-            raise ValueError(f"gamma tag {p!r} is not of the form 'p-s' (e.g. '4-5')")
-        p, s = parts
-    try:
-        p, s = _reduced(int(p), int(s), given)
-    except ValueError as error:
-        if "denominator" in str(error):
-            raise
-        raise ValueError(f"gamma tag {given!r} is not of the form 'p-s' (e.g. '4-5')") from None
-    return f"{p}" if s == 1 else f"{p}/{s}"
+    """Inverse of gamma_tag: "4-5" (or p="4", s="5" from wildcards) -> "4/5"."""
+    return str(parse_gamma_tag(f"{p}-{s}" if s is not None else p))
+
+
+def figure_pair(stem):
+    """The PNG and PDF of one figure."""
+    return [f"{RESULTS}/figures/{stem}.png", f"{RESULTS}/figures/{stem}.pdf"]
+
+
+# --------------------------------------------------------------------------------------
+# Ch. 3: the gas runs and the roles they play in the figures (rules in gas.smk)
+# --------------------------------------------------------------------------------------
+
+GAS = config["gas"]
+GAS_TAG = gamma_tag(GAS["gamma"])
+GAS_FIT = f"{RESULTS}/pbeta/fit_{GAS_TAG}.nc"
+GAS_SWEEP = [f"nmod_{n}" for n in GAS["n_modes_sweep"]["values"]]
+GAS_ENSEMBLE = [
+    f"{RESULTS}/gas/ensemble/{rule}_{seed}.nc"
+    for rule in GAS["ensemble"]["rules"]
+    for seed in range(GAS["ensemble"]["seeds"])
+]
+
+
+def gas_run_spec(name):
+    """The settings of a named run or of a point of the N_mod sweep ("nmod_<N_mod>")."""
+    if name in GAS["runs"]:
+        return {"n_modes": GAS["n_modes"], **GAS["runs"][name], "seed_key": name}
+    sweep = GAS["n_modes_sweep"]
+    return {"rule": sweep["rule"], "n_particles": sweep["n_particles"], "t_max": sweep["t_max"],
+            "initial": "cold", "n_modes": int(name[len("nmod_"):]),
+            "seed_key": "nmod"}  # the same seed for every N_mod: only N_mod differs
+
+
+def gas_ensemble_spec(rule_name, seed):
+    ens = GAS["ensemble"]
+    # Member k of every rule starts from the same state (seed key), so the rules are
+    # compared on identical initial conditions.
+    return {"rule": rule_name, "n_particles": ens["n_particles"], "t_max": ens["t_max"],
+            "initial": "cold", "n_modes": GAS["n_modes"], "seed_key": f"ensemble_{seed}"}
+
+
+def gas_inputs(spec):
+    return [GAS_FIT] if spec["rule"] == "approximate" else []
+
+
+def gas_run_by_role(role):
+    """The configured run (by name) that plays ``role`` in the ch. 3 figures, or None.
+
+    exact, exact_small: the exact-rule runs at gas.n_modes with most / fewest rods;
+    constant, approximate: likewise for those rules (undamped, most rods); damped: the
+    damped approximate run. Figures ask for roles, so each waits only for its runs.
+    """
+    rule_name, damped, largest = {
+        "exact": ("exact", False, True), "exact_small": ("exact", False, False),
+        "constant": ("constant", False, True), "approximate": ("approximate", False, True),
+        "damped": ("approximate", True, True),
+    }[role]  # fmt: skip
+    mine = [(run["n_particles"], name) for name, run in GAS["runs"].items()
+            if run["rule"] == rule_name and run.get("n_modes", GAS["n_modes"]) == GAS["n_modes"]
+            and (run.get("damping_time") is not None) == damped]  # fmt: skip
+    if not mine:
+        return None
+    return sorted(mine)[-1 if largest else 0][1]
+
+
+# Runs at another N_mod than gas.n_modes, with snapshots: the cluster scenes (Fig. 3.7,
+# gas_clusters).
+GAS_CLUSTER_RUNS = [name for name, run in GAS["runs"].items()
+                    if run.get("n_modes", GAS["n_modes"]) != GAS["n_modes"]
+                    and run.get("snapshot_times")]  # fmt: skip
+# Fig. 3.4 shows the snapshots of the exact run, or of the approximate run if it has none.
+GAS_SNAPSHOT_ROLE = next((role for role in ("exact", "approximate") if gas_run_by_role(role)
+                          and GAS["runs"][gas_run_by_role(role)].get("snapshot_times")), None)  # fmt: skip
+
+#: The roles each figure draws.
+GAS_FIGURE_ROLES = {
+    "fig_3_1": ["exact", "constant", "exact_small"],
+    "fig_3_2": ["exact", "exact_small", "constant"],
+    "fig_3_3": ["exact"],
+    "fig_3_4": [GAS_SNAPSHOT_ROLE],
+    "fig_3_5": ["exact"],
+    "fig_3_6": ["exact"],
+    "fig_3_7": ["exact"],
+    "fig_3_8": ["exact", "approximate"],
+    "fig_3_9": ["approximate"],
+    "fig_3_13": ["damped"],
+    "fig_3_14": ["damped"],
+    "gas_n_modes": [],
+    "gas_ensemble": [],
+}
+if GAS_CLUSTER_RUNS:
+    GAS_FIGURE_ROLES["gas_clusters"] = []
+GAS_FIGURES = list(GAS_FIGURE_ROLES)
+
+
+def gas_figure_inputs(wildcards):
+    """{role: run file} of one figure, plus the N_mod sweep, ensemble or cluster runs it draws."""
+    figure = wildcards.figure
+    inputs = {role: f"{RESULTS}/gas/{gas_run_by_role(role)}.nc"
+              for role in GAS_FIGURE_ROLES[figure] if role and gas_run_by_role(role)}  # fmt: skip
+    if figure in ("fig_3_7", "gas_clusters"):
+        inputs["clusters"] = [f"{RESULTS}/gas/{name}.nc" for name in GAS_CLUSTER_RUNS]
+    if figure == "gas_n_modes":
+        inputs["sweep"] = [f"{RESULTS}/gas/{name}.nc" for name in GAS_SWEEP]
+    if figure == "gas_ensemble":
+        inputs["ensemble"] = f"{RESULTS}/gas/ensemble_summary.nc"
+    return inputs
+
+

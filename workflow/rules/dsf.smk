@@ -51,15 +51,22 @@ rule dsf_sound:
         "../scripts/dsf_sound.py"
 
 
-DSF_FIGURES = ["fig_3_10", "fig_3_11", "fig_3_12", "dsf_width", "dsf_static", "dsf_fkt",
-               "dsf_convergence"]  # fmt: skip
+#: The file each figure draws: the vibrating run's density, the spectra, or the sound fit.
+DSF_FIGURE_INPUT = {
+    "fig_3_10": ("vibrating", f"{RESULTS}/dsf/vibrating.nc"),
+    "fig_3_11": ("spectra", f"{RESULTS}/dsf/spectra.nc"),
+    "dsf_static": ("spectra", f"{RESULTS}/dsf/spectra.nc"),
+    "fig_3_12": ("sound", f"{RESULTS}/dsf/sound.nc"),
+    "dsf_width": ("sound", f"{RESULTS}/dsf/sound.nc"),
+    "dsf_fkt": ("sound", f"{RESULTS}/dsf/sound.nc"),
+    "dsf_convergence": ("sound", f"{RESULTS}/dsf/sound.nc"),
+}
+DSF_FIGURES = list(DSF_FIGURE_INPUT)
 
 
 rule dsf_figure:
     input:
-        runs=[f"{RESULTS}/dsf/{name}.nc" for name in DSF_RUNS],
-        spectra=f"{RESULTS}/dsf/spectra.nc",
-        sound=f"{RESULTS}/dsf/sound.nc",
+        unpack(lambda wc: dict([DSF_FIGURE_INPUT[wc.figure]])),
     output:
         report(
             f"{RESULTS}/figures/{{figure}}.png",

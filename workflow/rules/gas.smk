@@ -1,39 +1,6 @@
 # Ch. 3: the granular gas of vibrating rods. One job per configured run; the
 # approximate rule reads a, b from the ch. 2 fit of the same gamma.
 
-GAS = config["gas"]
-GAS_TAG = gamma_tag(GAS["gamma"])
-GAS_FIT = f"{RESULTS}/pbeta/fit_{GAS_TAG}.nc"
-GAS_SWEEP = [f"nmod_{n}" for n in GAS["n_modes_sweep"]["values"]]
-GAS_ENSEMBLE = [
-    f"{RESULTS}/gas/ensemble/{rule}_{seed}.nc"
-    for rule in GAS["ensemble"]["rules"]
-    for seed in range(GAS["ensemble"]["seeds"])
-]
-
-
-def gas_run_spec(name):
-    """The settings of a named run or of a point of the N_mod sweep ("nmod_<N_mod>")."""
-    if name in GAS["runs"]:
-        return {"n_modes": GAS["n_modes"], **GAS["runs"][name], "seed_key": name}
-    sweep = GAS["n_modes_sweep"]
-    return {"rule": sweep["rule"], "n_particles": sweep["n_particles"], "t_max": sweep["t_max"],
-            "initial": "cold", "n_modes": int(name[len("nmod_"):]),
-            "seed_key": "nmod"}  # the same seed for every N_mod: only N_mod differs
-
-
-def gas_ensemble_spec(rule_name, seed):
-    ens = GAS["ensemble"]
-    # Member k of every rule starts from the same state (seed key), so the rules are
-    # compared on identical initial conditions.
-    return {"rule": rule_name, "n_particles": ens["n_particles"], "t_max": ens["t_max"],
-            "initial": "cold", "n_modes": GAS["n_modes"], "seed_key": f"ensemble_{seed}"}
-
-
-def gas_inputs(spec):
-    return [GAS_FIT] if spec["rule"] == "approximate" else []
-
-
 rule gas_run:
     """One gas simulation: results/<run>/gas/<name>.nc (time series and snapshots)."""
     input:
@@ -47,8 +14,8 @@ rule gas_run:
     wildcard_constraints:
         name="|".join(list(GAS["runs"]) + GAS_SWEEP),
     threads: 1
-    # The exact N = 10^4 run is the longest job of the default reproduction (42 min) and
-    # needs no input: starting it first keeps the whole run close to its length.
+    # The exact N = 10^4 run is the longest job of the default reproduction and needs no
+    # input: starting it first keeps the whole run close to its length.
     priority: 20
     resources:
         mem_mb=2000,
@@ -91,17 +58,9 @@ rule gas_ensemble_summary:
         "../scripts/gas_ensemble_summary.py"
 
 
-GAS_FIGURES = ["fig_3_1", "fig_3_2", "fig_3_3", "fig_3_4", "fig_3_5", "fig_3_6", "fig_3_7",
-               "fig_3_8", "fig_3_9", "fig_3_13", "fig_3_14", "gas_n_modes", "gas_ensemble"]  # fmt: skip
-if any(run.get("n_modes", GAS["n_modes"]) != GAS["n_modes"] for run in GAS["runs"].values()):
-    GAS_FIGURES.append("gas_clusters")
-
-
 rule gas_figure:
     input:
-        runs=[f"{RESULTS}/gas/{name}.nc" for name in GAS["runs"]],
-        sweep=[f"{RESULTS}/gas/{name}.nc" for name in GAS_SWEEP],
-        ensemble=f"{RESULTS}/gas/ensemble_summary.nc",
+        unpack(gas_figure_inputs),
     output:
         report(
             f"{RESULTS}/figures/{{figure}}.png",
@@ -114,8 +73,6 @@ rule gas_figure:
         f"{RESULTS}/logs/{{figure}}.log",
     wildcard_constraints:
         figure="|".join(GAS_FIGURES),
-    params:
-        runs=GAS["runs"],
     threads: 1
     script:
         "../scripts/fig_gas.py"

@@ -8,10 +8,6 @@ PBETA_TAGS = [gamma_tag(g) for g in PBETA["gammas"]]
 PBETA_FIG_TAGS = [t for t in PBETA_TAGS if t != "1-1"]
 
 
-def figure_pair(stem):
-    return [f"{RESULTS}/figures/{stem}.png", f"{RESULTS}/figures/{stem}.pdf"]
-
-
 rule pbeta_mc:
     """Histograms of epsilon over the beta grid for one gamma = p/s."""
     output:

@@ -61,9 +61,9 @@ properties:
         minimum: 1
         description: >
           Grid points per unit time for solving the memory equation (2.18), at
-          least (a multiple of p*s for every gamma); below beta = 2 the solver's
-          default, delta tau = beta/1600, is used where it is finer. null: the
-          solver's default everywhere.
+          least (a multiple of p*s for every gamma): at each beta the finer of this
+          and the solver's default grid (restitution.rods.grid.default_resolution)
+          is used. null: the solver's default everywhere.
       bins:
         type: integer
         minimum: 2
@@ -135,7 +135,7 @@ properties:
             type: number
             exclusiveMinimum: 0
             description: >
-              |bias of <eps>| to reach (the issue's 1e-3); the benchmark reports the
+              |bias of <eps>| to reach; the benchmark reports the
               coarsest resolution whose extrapolated bias (+ 2 sigma) stays below it.
           small_beta:
             type: object
@@ -179,8 +179,8 @@ properties:
         enum: [thesis, generalised]
         description: >-
           Form of the analytic p_beta(epsilon) the approximate rule draws from (its
-          parameters come from the ch. 2 fit). thesis: eq. (2.68); generalised: fits the
-          Monte-Carlo to KS < 0.01 at every beta (README).
+          parameters come from the ch. 2 fit). thesis: eq. (2.68); generalised: the
+          form with a 1/sqrt(beta) width at large beta (docs/analytic-pbeta.md).
       pbeta_ks_threshold:
         type: number
         exclusiveMinimum: 0

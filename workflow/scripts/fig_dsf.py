@@ -10,17 +10,18 @@ from matplotlib.colors import LogNorm  # noqa: E402
 from restitution.gas.brillouin import sound_mode_model  # noqa: E402
 from restitution.io import finish_axes, read_dataset, save_figure  # noqa: E402
 
-runs = {("elastic" if r.attrs["gamma"] == "1/1" else "vibrating"): r
-        for r in (read_dataset(p) for p in snakemake.input.runs)}  # noqa: F821  # fmt: skip
-sp = read_dataset(snakemake.input.spectra)  # noqa: F821
-snd = read_dataset(snakemake.input.sound)  # noqa: F821
+# The rule passes each figure the one file it draws (dsf.smk: DSF_FIGURE_INPUT).
 FIGURE = snakemake.wildcards.figure  # noqa: F821
-S = snd.attrs
+INPUT = dict(snakemake.input.items())  # noqa: F821
+vibrating = read_dataset(INPUT["vibrating"]) if "vibrating" in INPUT else None
+sp = read_dataset(INPUT["spectra"]) if "spectra" in INPUT else None
+snd = read_dataset(INPUT["sound"]) if "sound" in INPUT else None
+S = snd.attrs if snd is not None else {}
 
 
 def fig_3_10(fig):
     ax = fig.subplots()
-    ds = runs["vibrating"]
+    ds = vibrating
     lin = ds.time.values
     mesh = ax.pcolormesh(ds.x, lin, ds.density, cmap="gray_r", shading="auto")
     fig.colorbar(mesh, ax=ax, label="coarse-grained density")

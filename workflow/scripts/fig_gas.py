@@ -1,4 +1,4 @@
-"""Figures of ch. 3 (one script, one function per figure; runs are picked by their attributes)."""
+"""Figures of ch. 3 (one script, one function per figure; the rule passes the runs by role)."""
 
 import matplotlib
 
@@ -8,24 +8,28 @@ import numpy as np  # noqa: E402
 
 from restitution.io import finish_axes, read_dataset, save_figure  # noqa: E402
 
-RUNS = [read_dataset(p) for p in snakemake.input.runs]  # noqa: F821
-SWEEP = [read_dataset(p) for p in snakemake.input.sweep]  # noqa: F821
-ENSEMBLE = read_dataset(snakemake.input.ensemble)  # noqa: F821
+# The rule hands each figure the runs it draws, by role (gas.smk: gas_figure_inputs).
+INPUT = dict(snakemake.input.items())  # noqa: F821
 FIGURE = snakemake.wildcards.figure  # noqa: F821
+_LOADED = {}
 
 
-N_MODES = snakemake.config["gas"]["n_modes"]  # noqa: F821
+def _load(path):
+    """Each file once, so that two roles played by one run are one dataset."""
+    if path not in _LOADED:
+        _LOADED[path] = read_dataset(path)
+    return _LOADED[path]
 
 
-def pick(rule, *, damped=False, largest=True, n_modes=None):
-    """The configured run with this rule (damped or not) and N_mod (default: the
-    configured gas.n_modes), of the largest (or smallest) N."""
-    n_modes = N_MODES if n_modes is None else n_modes
-    mine = [r for r in RUNS if r.attrs["rule"] == rule and r.attrs["n_modes"] == n_modes
-            and np.isfinite(r.attrs["damping_time"]) == damped]  # fmt: skip
-    if not mine:
-        return None
-    return sorted(mine, key=lambda r: r.attrs["n_particles"])[-1 if largest else 0]
+def run(role):
+    """The run that plays ``role`` (exact, exact_small, constant, approximate, damped), or None."""
+    return _load(INPUT[role]) if role in INPUT else None
+
+
+def runs(name):
+    """The list of runs under ``name`` (clusters, sweep)."""
+    paths = INPUT.get(name, [])
+    return [_load(p) for p in ([paths] if isinstance(paths, str) else paths)]
 
 
 def per_particle(ds, var="kinetic_energy"):
@@ -52,12 +56,12 @@ def distinct(*runs):
 
 def fig_3_1(fig):
     ax = fig.subplots()
-    for ds in distinct(pick("exact"), pick("constant"), pick("exact", largest=False)):
+    for ds in distinct(run("exact"), run("constant"), run("exact_small")):
         if ds is not None:
             t, e = per_particle(ds)
             ax.loglog(t, e, label=label(ds) + ("" if ds.attrs["status"] == "completed"
                                                else f" ({ds.attrs['status']})"))  # fmt: skip
-    small = pick("exact", largest=False)
+    small = run("exact_small")
     if small is not None:
         t, b = per_particle(small, "bath_temperature_mean")
         # T_B is the energy of a mode (two quadratic degrees of freedom); T_B/2 is what
@@ -71,7 +75,7 @@ def fig_3_1(fig):
 
 def fig_3_2(fig):
     ax = fig.subplots()
-    for ds in distinct(pick("exact"), pick("exact", largest=False)):
+    for ds in distinct(run("exact"), run("exact_small")):
         if ds is not None:
             t = ds.time.values[1:]
             ax.loglog(t, ds.collisions.values[1:], label=label(ds))
@@ -79,7 +83,7 @@ def fig_3_2(fig):
             rate = ds.attrs["n_particles"] * np.sqrt(temp / (2 * np.pi))
             ax.loglog(t, rate * t, ":", color="0.4", lw=0.8)
     inset = ax.inset_axes([0.55, 0.1, 0.4, 0.35])
-    for ds, style in ((pick("constant"), "--"), (pick("exact"), "-")):
+    for ds, style in ((run("constant"), "--"), (run("exact"), "-")):
         if ds is not None:
             inset.plot(ds.time[1:], ds.collisions[1:], style, label=ds.attrs["rule"])
     inset.set_yscale("log")
@@ -101,15 +105,16 @@ def space_time(fig, ds, title, ax=None):
 
 
 def fig_3_3(fig):
-    space_time(fig, pick("exact"), "Fig. 3.3")
+    space_time(fig, run("exact"), "Fig. 3.3")
 
 
 def fig_3_13(fig):
-    space_time(fig, pick("approximate", damped=True), "Fig. 3.13 (damped)")
+    space_time(fig, run("damped"), "Fig. 3.13 (damped)")
 
 
 def fig_3_4(fig):
-    ds = next((r for r in (pick("exact"), pick("approximate")) if "snapshot_time" in r.dims), None)
+    ds = run("exact") if run("exact") is not None and "snapshot_time" in run("exact").dims else (
+        run("approximate"))
     axes = fig.subplots(1, max(1, ds.snapshot_time.size), squeeze=False)[0]
     for ax, k in zip(axes, range(ds.snapshot_time.size), strict=False):
         phase_space(ax, ds, k, f"Fig. 3.4: t = {float(ds.snapshot_time[k]):g}, {label(ds)}")
@@ -134,7 +139,7 @@ def density_and_energy(ax, ds, k):
 
 
 def fig_3_5(fig):
-    ds = pick("exact")
+    ds = run("exact")
     ax = fig.subplots()
     k = ds.snapshot_time.size - 1  # the thesis shows a late, strongly clustered state
     r = density_and_energy(ax, ds, k)
@@ -162,7 +167,7 @@ def velocity_distributions(ax, ds, k):
 
 
 def fig_3_6(fig):
-    ds = pick("exact")
+    ds = run("exact")
     ax = fig.subplots()
     k = 0  # the thesis' t = 14 000
     velocity_distributions(ax, ds, k)
@@ -177,8 +182,7 @@ def fig_3_6(fig):
 
 def fig_3_7(fig):
     ax = fig.subplots()
-    others = [r for r in RUNS if r.attrs["n_modes"] != N_MODES and "snapshot_time" in r.dims]
-    for ds in [pick("exact"), *others]:
+    for ds in [run("exact"), *runs("clusters")]:
         ax.loglog(ds.distance, ds.pair_correlation[0], "o-", ms=2,
                   label=f"{label(ds)}, N_mod = {ds.attrs['n_modes']}, "
                         f"t = {float(ds.snapshot_time[0]):g}")  # fmt: skip
@@ -188,7 +192,7 @@ def fig_3_7(fig):
 
 def gas_clusters(fig):
     """Figs. 3.3, 3.4, 3.6 and 3.5 again, for the run with a non-default N_mod."""
-    ds = next(r for r in RUNS if r.attrs["n_modes"] != N_MODES)
+    ds = runs("clusters")[0]
     (a, b), (c, d) = fig.subplots(2, 2)
     space_time(fig, ds, f"N_mod = {ds.attrs['n_modes']}", ax=a)
     t0, t1 = float(ds.snapshot_time[0]), float(ds.snapshot_time[-1])
@@ -207,12 +211,12 @@ def gas_clusters(fig):
 
 
 def fig_3_9(fig):
-    space_time(fig, pick("approximate"), "Fig. 3.9")
+    space_time(fig, run("approximate"), "Fig. 3.9")
 
 
 def fig_3_8(fig):
     ax = fig.subplots()
-    for ds, lw in ((pick("exact"), 0.8), (pick("approximate"), 2.0)):
+    for ds, lw in ((run("exact"), 0.8), (run("approximate"), 2.0)):
         if ds is not None:
             t, e = per_particle(ds)
             ax.loglog(t, e, lw=lw, label=label(ds))
@@ -223,7 +227,7 @@ def fig_3_8(fig):
 
 def fig_3_14(fig):
     ax = fig.subplots()
-    ds = pick("approximate", damped=True)
+    ds = run("damped")
     t, e = per_particle(ds)
     ax.loglog(t, e)
     if "clusters" in ds:
@@ -244,7 +248,7 @@ def fig_3_14(fig):
 
 def gas_n_modes(fig):
     ax = fig.subplots()
-    for ds in sorted(SWEEP, key=lambda r: r.attrs["n_modes"]):
+    for ds in sorted(runs("sweep"), key=lambda r: r.attrs["n_modes"]):
         t, e = per_particle(ds)
         line = ax.loglog(t, e, label=rf"$N_{{mod}}={ds.attrs['n_modes']}$")
         ax.axhline(ds.attrs["stationary_kinetic_energy"] / ds.attrs["n_particles"],
@@ -253,23 +257,24 @@ def gas_n_modes(fig):
 
 
 def gas_ensemble(fig):
+    ensemble = read_dataset(INPUT["ensemble"])
     ax1, ax2 = fig.subplots(1, 2)
-    t = ENSEMBLE.time.values
+    t = ensemble.time.values
     keep = t > 0
-    for rule in ENSEMBLE.rule.values:
-        m = ENSEMBLE.mean_kinetic_energy.sel(rule=rule).values[keep]
-        s = ENSEMBLE.stderr_kinetic_energy.sel(rule=rule).values[keep]
-        wall = float(ENSEMBLE.wall_time_s.sel(rule=rule))
+    for rule in ensemble.rule.values:
+        m = ensemble.mean_kinetic_energy.sel(rule=rule).values[keep]
+        s = ensemble.stderr_kinetic_energy.sel(rule=rule).values[keep]
+        wall = float(ensemble.wall_time_s.sel(rule=rule))
         ax1.loglog(t[keep], m, label=f"{rule} ({wall:.3g} s per run)")
         ax1.fill_between(t[keep], m - 2 * s, m + 2 * s, alpha=0.3)
     finish_axes(ax1, "t", r"ensemble mean $E_{kin}/N$ ($\pm 2\sigma$)", "")
-    if "difference_in_stderr" in ENSEMBLE:
-        ax2.semilogx(t[keep], ENSEMBLE.difference_in_stderr.values[keep])
+    if "difference_in_stderr" in ensemble:
+        ax2.semilogx(t[keep], ensemble.difference_in_stderr.values[keep])
         ax2.axhline(2, color="k", lw=0.6, ls="--")
         ax2.set_ylabel("|difference| / combined standard error")
         ax2.set_title(
-            f"wall-time ratio {ENSEMBLE.attrs['wall_time_ratio']:.3g}; within 2σ: "
-            f"{100 * ENSEMBLE.attrs['fraction_within_2_sigma']:.0f} %",
+            f"wall-time ratio {ensemble.attrs['wall_time_ratio']:.3g}; within 2σ: "
+            f"{100 * ensemble.attrs['fraction_within_2_sigma']:.0f} %",
             fontsize=9,
         )
     ax2.set_xlabel("t")

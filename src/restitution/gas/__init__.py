@@ -1,4 +1,11 @@
-"""The one-dimensional granular gas of vibrating rods (thesis ch. 3)."""
+"""The one-dimensional granular gas of vibrating rods (thesis ch. 3).
+
+References
+----------
+.. [1] T. Aspelmeier, *Microscopic models of energy dissipation by internal degrees
+   of freedom in particle collisions*, Dissertation, Georg-August-Universität
+   Göttingen (2000).
+"""
 
 from .simulation import DEFAULT_N_MODES, simulate
 from .structure_factor import (

@@ -1,4 +1,11 @@
-"""Cost per collision of the event loop: tournament tree against the thesis' O(N) scan."""
+"""Cost per collision of the event loop: tournament tree against the thesis' O(N) scan.
+
+References
+----------
+.. [1] T. Aspelmeier, *Microscopic models of energy dissipation by internal degrees
+   of freedom in particle collisions*, Dissertation, Georg-August-Universität
+   Göttingen (2000).
+"""
 
 from __future__ import annotations
 
@@ -13,10 +20,16 @@ from ..rods.fit import pbeta_spec
 from . import simulation
 from .ring import run_events, run_events_scan
 
-__all__ = ["benchmark_density_modes", "benchmark_event_loop", "fitted_pbeta"]
+__all__ = [
+    "benchmark_density_modes",
+    "benchmark_event_loop",
+    "benchmark_simulate",
+    "fitted_pbeta",
+]
 
-# The thesis-form fit to the gamma = 4/5 Monte-Carlo of the default run (README), for
-# benchmarks run before the workflow has made results/thesis/pbeta/fit_4-5.nc.
+# The thesis-form fit to the gamma = 4/5 Monte-Carlo of the default run
+# (results/thesis/pbeta/fit_4-5.nc, docs/analytic-pbeta.md), for benchmarks run before
+# the workflow has made that file.
 DEFAULT_PBETA = {"form": "thesis", "a": 3.2166, "b": 40.451}
 
 
@@ -147,4 +160,67 @@ def benchmark_density_modes(mode_counts, *, pbeta, n_particles=10_000, t_max=200
         coords={"density_modes": ("density_modes", np.asarray(mode_counts), {"units": "1",
                 "long_name": "number of modes k recorded"})},
         attrs={"n_particles": n_particles, "t_max": t_max, "sample_interval": sample_interval},
+    )  # fmt: skip
+
+
+#: What :func:`benchmark_simulate` times, in its order.
+SIMULATE_VARIANTS = (
+    "simulate",
+    "simulate_no_series",
+    "event_loop_whole_run",
+    "event_loop_benchmark",
+)
+
+
+def benchmark_simulate(*, pbeta, n_particles=10_000, t_max=2000.0, gamma="4/5", seed=0,
+                       repeats=3, log=None):  # fmt: skip
+    """The throughput a user gets from :func:`.simulate` against the event-loop benchmark.
+
+    One process, the variants interleaved in each of ``repeats`` rounds (medians kept),
+    all from the equilibrium state of :func:`.simulation.prepare_run` with the
+    approximate rule:
+
+    * ``simulate``: ``n_collisions / wall_time_s`` of :func:`.simulate` to ``t_max``
+      with its default time series (200 sampling times);
+    * ``simulate_no_series``: the same with only t = 0 and ``t_max`` sampled;
+    * ``event_loop_whole_run``: the bare event loop over the same run, timed around one
+      call of :func:`.ring.run_events` to ``t_max``;
+    * ``event_loop_benchmark``: :func:`benchmark_event_loop`'s tree rate at this N
+      (a window of the run from its start, median of three).
+
+    Their ratios show where a user's throughput goes: to the time series, to the part
+    of the run that is timed, or to the driver.
+    """
+    common = dict(rule="approximate", pbeta=pbeta, gamma=gamma, seed=seed, initial="equilibrium")
+    simulation.simulate(100, t_max=10.0, **common)  # compile
+    rates = {name: [] for name in SIMULATE_VARIANTS}
+    for _ in range(repeats):
+        ds = simulation.simulate(n_particles, t_max=t_max, **common)
+        rates["simulate"].append(ds.attrs["collisions_per_second"])
+        ds = simulation.simulate(n_particles, t_max=t_max, n_log_times=0, n_linear_times=0,
+                                 **common)  # fmt: skip
+        rates["simulate_no_series"].append(ds.attrs["collisions_per_second"])
+        run = simulation.prepare_run(n_particles, **common)
+        t0 = time.perf_counter()
+        run_events(run.ring, run.queue, run.rule, run.rules, run.progress, t_max)
+        rates["event_loop_whole_run"].append(run.progress.counters[0] / (time.perf_counter() - t0))
+        bench = benchmark_event_loop([n_particles], pbeta=pbeta, gamma=gamma, seed=seed)
+        rates["event_loop_benchmark"].append(
+            float(bench.collisions_per_second.sel(algorithm="tree").values[0]))  # fmt: skip
+        if log is not None:
+            log(", ".join(f"{k} {v[-1]:.3g}/s" for k, v in rates.items()))
+    median = np.array([np.median(rates[k]) for k in SIMULATE_VARIANTS])
+    return xr.Dataset(
+        {
+            "collisions_per_second": ("variant", median, {"units": "1/s", "long_name":
+                                      "collisions per second on one thread, median"}),
+            "ratio_to_benchmark": ("variant", median / median[-1], {"units": "1", "long_name":
+                                   "collisions per second / the event-loop benchmark's"}),
+            "rounds": (("round", "variant"), np.array([rates[k] for k in SIMULATE_VARIANTS]).T,
+                       {"units": "1/s", "long_name": "collisions per second, each round"}),
+        },
+        coords={"variant": ("variant", list(SIMULATE_VARIANTS), {"units": "1", "long_name":
+                            "what was timed (restitution.gas.benchmark.benchmark_simulate)"})},
+        attrs={"n_particles": n_particles, "t_max": t_max, "rule": "approximate",
+               "initial": "equilibrium"},
     )  # fmt: skip

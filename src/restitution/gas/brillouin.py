@@ -6,8 +6,8 @@ three-line S(k, ω) (two Brillouin Lorentzians at ±ω_s of full width Γ with t
 asymmetric correction, and a Rayleigh line; Hansen & McDonald, ch. 8). The time
 domain needs no window and no frequency grid, so it resolves the smallest k,
 whose Brillouin line spans only a few bins of a Welch spectrum; a single damped
-oscillator fitted to Welch spectra instead puts ω₀ 8–20 % low, because it has
-to absorb the Rayleigh weight and the asymmetric term (README).
+oscillator fitted to Welch spectra instead puts ω₀ low, because it has to absorb
+the Rayleigh weight and the asymmetric term (docs/findings.md).
 :func:`sound_speed` turns the fits into c_s, with an error from the scatter over
 independent modes, and the exponent of Γ ∝ k^α; :func:`block_fits` repeats the
 fit on consecutive blocks of the run for per-k errors (batch means).
@@ -19,6 +19,12 @@ c_p = c_v + 1, mean mass ⟨m⟩ = (Γ₁ + Γ₂)/2, p = ρ T):
 
 The thesis' value √(1/2) is the limit γ_ad → 1 at T = 1 and ⟨m⟩ = 2 (γ = 1;
 ⟨m⟩ = 2.025 at γ = 4/5).
+
+References
+----------
+.. [1] T. Aspelmeier, *Microscopic models of energy dissipation by internal degrees
+   of freedom in particle collisions*, Dissertation, Georg-August-Universität
+   Göttingen (2000).
 """
 
 from __future__ import annotations

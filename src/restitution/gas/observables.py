@@ -1,4 +1,11 @@
-"""Observables of the ring gas (thesis ch. 3.3.2): density, local energy, velocities, g(x)."""
+"""Observables of the ring gas (thesis ch. 3.3.2): density, local energy, velocities, g(x).
+
+References
+----------
+.. [1] T. Aspelmeier, *Microscopic models of energy dissipation by internal degrees
+   of freedom in particle collisions*, Dissertation, Georg-August-Universität
+   Göttingen (2000).
+"""
 
 from __future__ import annotations
 

@@ -7,6 +7,12 @@ collision of pair i changes the leaves i−1, i, i+1, which share all but their
 lowest ancestors: :func:`tree_update_range` recomputes the few nodes above a
 contiguous run of leaves level by level, O(log N) for the three together —
 cheaper than three independent heap updates, and with no position bookkeeping.
+
+References
+----------
+.. [1] T. Aspelmeier, *Microscopic models of energy dissipation by internal degrees
+   of freedom in particle collisions*, Dissertation, Georg-August-Universität
+   Göttingen (2000).
 """
 
 from __future__ import annotations
@@ -37,7 +43,7 @@ def tree_arrays(n) -> EventQueue:
     leaves p ≥ n); an inner node holds the earliest time below it in
     ``times[node]`` and the pair that has it in ``tree[node]``. Keeping the
     times in the nodes makes each comparison read two adjacent entries instead
-    of two indirect ones: 1.3× faster per collision than a tree of indices.
+    of two indirect ones, which measured faster per collision than a tree of indices.
     """
     size = 1
     while size < n:

@@ -19,6 +19,12 @@ Only the two pairs next to a collision change their next collision time, so
 the times sit in a tournament tree (:mod:`.queue`) and positions are
 advanced lazily: O(log N) per collision instead of the thesis' O(N) scan
 (:func:`run_events_scan` keeps that one as the benchmark's baseline).
+
+References
+----------
+.. [1] T. Aspelmeier, *Microscopic models of energy dissipation by internal degrees
+   of freedom in particle collisions*, Dissertation, Georg-August-Universität
+   Göttingen (2000).
 """
 
 from __future__ import annotations
@@ -211,7 +217,7 @@ def _event_loop(ring, queue, rule, rules, progress, t_stop):
 
 
 # One compiled loop per rule: the rule is a constant inside each, so the compiler drops
-# the other rules' code, which otherwise costs two thirds of the time of a collision.
+# the other rules' code, which otherwise costs most of the time of a collision.
 @numba.njit(cache=True, nogil=True)
 def _run_constant(ring, queue, rules, progress, t_stop):
     return _event_loop(ring, queue, 0, rules, progress, t_stop)

@@ -1,9 +1,5 @@
 """Collision rules of the granular gas: where the coefficient of restitution comes from.
 
-T. Aspelmeier, *Microscopic models of energy dissipation by internal degrees of
-freedom in particle collisions*, Dissertation, Georg-August-Universität Göttingen
-(2000), ch. 3.2.
-
 The event loop (:mod:`.ring`) is shared; only this choice differs:
 
 * ``constant`` — a fixed ε (default γ): the deterministic model that runs into
@@ -21,6 +17,12 @@ right types. The event loop is compiled once per rule with the rule a constant,
 so the other rules' code drops out. (An inlined dispatch function with the
 rules' bodies in it measured 3× slower per collision even for the constant rule;
 passing the rule as a first-class function defeats numba's cache.)
+
+References
+----------
+.. [1] T. Aspelmeier, *Microscopic models of energy dissipation by internal degrees
+   of freedom in particle collisions*, Dissertation, Georg-August-Universität
+   Göttingen (2000).
 """
 
 from __future__ import annotations

@@ -1,14 +1,16 @@
 """``simulate``: run the ring gas and record its observables as an xarray Dataset.
 
-T. Aspelmeier, *Microscopic models of energy dissipation by internal degrees of
-freedom in particle collisions*, Dissertation, Georg-August-Universität Göttingen
-(2000), ch. 3.
-
 A run has three parts: :func:`prepare_run` validates the parameters and builds
 the event loop's bundles (:class:`GasRun`), ``_drive`` runs the loop from one
 observation time to the next and records the observables, and ``_assemble``
 turns them into the dataset. The event-loop benchmark (:mod:`.benchmark`) times
 the same :class:`GasRun`.
+
+References
+----------
+.. [1] T. Aspelmeier, *Microscopic models of energy dissipation by internal degrees
+   of freedom in particle collisions*, Dissertation, Georg-August-Universität
+   Göttingen (2000).
 """
 
 from __future__ import annotations
@@ -54,7 +56,7 @@ def accumulate_density_modes(state, t, length, out):
     e^{i k_{n+1} x} = e^{i k_n x} e^{i k_1 x}: one sine and cosine per particle.
 
     Modes outer, particles inner: each mode is a SIMD reduction over particles
-    (reassociated sums, hence ``fastmath``), 4-5× faster than accumulating all
+    (reassociated sums, hence ``fastmath``), several times faster than accumulating all
     modes particle by particle.
     """
     n = state.shape[0]

@@ -10,6 +10,12 @@ The intermediate scattering function F(k, t) = ⟨ρ_k(t + s) ρ_k*(s)⟩_s / N 
 same information in the time domain, without a window or a frequency grid: its
 hydrodynamic fit (:mod:`.brillouin`) measures the sound speed from modes whose
 Brillouin line is only a few frequency bins wide in a Welch spectrum.
+
+References
+----------
+.. [1] T. Aspelmeier, *Microscopic models of energy dissipation by internal degrees
+   of freedom in particle collisions*, Dissertation, Georg-August-Universität
+   Göttingen (2000).
 """
 
 from __future__ import annotations
@@ -83,7 +89,7 @@ def dynamic_structure_factor(ds, *, segments=8, window="hann", detrend=False):
         Number of non-overlapping segments averaged (more: less noise, coarser ω).
     window : str
         Any window of :func:`scipy.signal.get_window`; "hann" keeps the leakage
-        of the strong low-ω power into neighbouring bins at ~1e-3 of the peak.
+        of the strong low-ω power into neighbouring bins small (docs/structure-factor.md).
     detrend : bool
         Subtract each segment's mean of ρ_k. Off by default: for a continuous
         spectrum the segment mean is real power at ω = 0, which detrending

@@ -1,4 +1,11 @@
-"""Two-rod collisions (thesis ch. 2): the memory equation and p_β(ε)."""
+"""Two-rod collisions (thesis ch. 2): the memory equation and p_β(ε).
+
+References
+----------
+.. [1] T. Aspelmeier, *Microscopic models of energy dissipation by internal degrees
+   of freedom in particle collisions*, Dissertation, Georg-August-Universität
+   Göttingen (2000).
+"""
 
 from .analytic import FORMS, analytic_cdf, analytic_pdf
 from .fit import fit_analytic

@@ -31,10 +31,16 @@ of sec. 2.2, holds for any parameters. With v(η) = η − 1/η (2.69):
   β(1 − h)(…) of (3.10) becomes a function of √β (ε − γ) for large β: a width
   ∝ 1/√β, as the Monte-Carlo shows, where the thesis form's a t gives 1/β;
   (1 + k t) crosses over from the thesis form at small β. The fit finds
-  α = 0.505 and a small δ (README). The factor (2η/(1 + η))^ν (= 1 at X = 0,
+  α near ½ and a small δ (docs/analytic-pbeta.md). The factor (2η/(1 + η))^ν (= 1 at X = 0,
   η = 1) shapes the tail below γ, which falls off much faster than the thesis
   form lets it. Every factor is analytic at t = 0, so h(z, 0) = 0 and the
   density at β → 0 (2.42) is untouched.
+
+References
+----------
+.. [1] T. Aspelmeier, *Microscopic models of energy dissipation by internal degrees
+   of freedom in particle collisions*, Dissertation, Georg-August-Universität
+   Göttingen (2000).
 """
 
 from __future__ import annotations
@@ -221,7 +227,8 @@ def prepare(gamma, a, b, form="thesis", params=None) -> FormKernel:
             "construction needs p < s"
         )
     # θ as a fixed-length tuple of floats: one kernel type for every form, and no
-    # reference counting in the kernels' hot loops (an array argument costs 3× there).
+    # reference counting in the kernels' hot loops (an array argument measured several
+    # times slower there).
     padded = tuple(float(x) for x in theta) + (0.0,) * (N_THETA - theta.size)
     return FormKernel(FORM_CODES[form], padded, ratio.xi, (2.0 * math.log(ratio.gamma)) ** 2,
                       ratio.gamma)  # fmt: skip

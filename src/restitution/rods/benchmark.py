@@ -1,4 +1,4 @@
-"""Cost against accuracy of the memory-equation solver (issue: speed and accuracy both count).
+"""Cost against accuracy of the memory-equation solver (thesis eq. 2.18).
 
 Both schemes solve (2.18) on the same fine grid: the refined one returns the
 plain grid's solution of its fine path bit for bit (tested), so one bias per
@@ -19,6 +19,12 @@ that the memory terms do not cancel), so :func:`extrapolate_bias` fits
 
 to the paired differences and reports a r^−½ + b r^−1, the bias against the
 continuum, with its standard error.
+
+References
+----------
+.. [1] T. Aspelmeier, *Microscopic models of energy dissipation by internal degrees
+   of freedom in particle collisions*, Dissertation, Georg-August-Universität
+   Göttingen (2000).
 """
 
 from __future__ import annotations
@@ -42,7 +48,7 @@ __all__ = [
     "resolution_at_target",
 ]
 
-#: The issue's accuracy target for ⟨ε⟩ (the benchmark marks where it is reached).
+#: The accuracy target for ⟨ε⟩ (the benchmark marks where it is reached).
 TARGET_BIAS = 1e-3
 #: Coarser grids are left out of the extrapolation (higher orders of Δτ matter there).
 FIT_MIN_RESOLUTION = 200
@@ -131,7 +137,7 @@ def _throughput(gamma, beta, resolution, *, seed, scheme, min_seconds=0.3, min_s
     """Samples per second on one thread (noise generation included), after a warm-up.
 
     The best of ``repeats`` timed runs of at least ``min_seconds`` each: single
-    timings on a shared machine scatter by 10–30 %, always towards slower.
+    timings on a shared machine scatter, always towards slower.
     """
     kwargs = {"seed": seed, "resolution": resolution, "threads": 1, "scheme": scheme}
     sample_exact(gamma, beta, 4, **kwargs)  # compile / warm up
@@ -170,7 +176,7 @@ def benchmark_exact(gamma, betas, resolutions, *, samples, reference_resolution,
     seeds : sequence of int or SeedSequence
         One per β.
     target_bias : float
-        |bias ⟨ε⟩| to reach (the issue's 1e-3): ``resolution_at_target`` is the
+        |bias ⟨ε⟩| to reach: ``resolution_at_target`` is the
         coarsest grid whose continuum bias (+ 2σ) stays below it there and on
         every finer grid benchmarked.
     fit_min_resolution : int

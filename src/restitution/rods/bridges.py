@@ -15,6 +15,12 @@ On a grid of spacing Δτ that divides Γ_i into n points the bridge values are
 exactly ``cumsum(σ (z − mean z))`` for n independent standard normals z and
 σ = √(Δτ/(2β_i)): subtracting the mean of the increments is the discrete form
 of B(τ) − (τ/Γ_i) B(Γ_i).
+
+References
+----------
+.. [1] T. Aspelmeier, *Microscopic models of energy dissipation by internal degrees
+   of freedom in particle collisions*, Dissertation, Georg-August-Universität
+   Göttingen (2000).
 """
 
 from __future__ import annotations

@@ -12,6 +12,12 @@ D_β the analytic distribution function (eq. 3.10). Standard errors come from
 the inverse Hessian of −log L at the optimum; they measure the statistical
 precision *given the form*, not how well the form fits, which the per-β KS
 distance and χ² report.
+
+References
+----------
+.. [1] T. Aspelmeier, *Microscopic models of energy dissipation by internal degrees
+   of freedom in particle collisions*, Dissertation, Georg-August-Universität
+   Göttingen (2000).
 """
 
 from __future__ import annotations
@@ -453,7 +459,7 @@ def stability_dataset(gamma, a_fit, b_fit, *, a_grid, b_grid, eps_grid, beta_gri
                 {
                     "units": "1",
                     "long_name": "min over epsilon of p_beta / max p_beta, "
-                    "generalised form at its fit (< 0 only by rounding, README)",
+                    "generalised form at its fit (< 0 only by rounding)",
                 },
             ),
             "generalised_cross_derivative_at_fit": (

@@ -1,9 +1,5 @@
 """The time grid on which the memory equation (2.18) is solved, and its resolutions.
 
-T. Aspelmeier, *Microscopic models of energy dissipation by internal degrees of
-freedom in particle collisions*, Dissertation, Georg-August-Universität Göttingen
-(2000), sec. 2.1–2.2.
-
 The grid spacing is Δτ = 1/(p s K) for an integer K, so that Γ₁ = p(p+s)K Δτ,
 Γ₂ = s(p+s)K Δτ and the collision window p + s = ps(p+s)K Δτ are whole numbers of
 steps: every memory shift νΓ_i of (2.18) lands on a grid point. The *resolution*
@@ -27,6 +23,12 @@ Every resolution in the project is one of these; all are grid points per unit τ
 
 The bias each of these grids leaves in ⟨ε⟩, and its cost, are measured by the
 benchmark rules and documented in ``docs/memory-equation.md``.
+
+References
+----------
+.. [1] T. Aspelmeier, *Microscopic models of energy dissipation by internal degrees
+   of freedom in particle collisions*, Dissertation, Georg-August-Universität
+   Göttingen (2000).
 """
 
 from __future__ import annotations

@@ -1,9 +1,5 @@
 """The "exact" two-rod collision: the memory equation (2.18) of the thesis.
 
-T. Aspelmeier, *Microscopic models of energy dissipation by internal degrees of
-freedom in particle collisions*, Dissertation, Georg-August-Universität Göttingen
-(2000), ch. 2.
-
 In the hard-core limit the normalised velocity gain w(τ) of two colliding rods
 with length ratio γ = p/s obeys (eq. 2.18)
 
@@ -47,6 +43,12 @@ Cost. :func:`sample_exact` uses by default the refined scheme of
 requested resolution only where w can change. It returns the same fine-grid
 solution (bit for bit, tested) at a fraction of the work, which is what makes the
 small-β default grid affordable; ``scheme="grid"`` evaluates every fine step.
+
+References
+----------
+.. [1] T. Aspelmeier, *Microscopic models of energy dissipation by internal degrees
+   of freedom in particle collisions*, Dissertation, Georg-August-Universität
+   Göttingen (2000).
 """
 
 from __future__ import annotations

@@ -6,6 +6,12 @@ first passage of the level max(F) − (p+s) + u (p+s) by the free approach
 F(τ) = τ + q(τ), and w is the maximum of the
 bracket of (2.18) over all earlier grid times, with every memory term summed
 explicitly. It exists only to test the fast kernel sample by sample.
+
+References
+----------
+.. [1] T. Aspelmeier, *Microscopic models of energy dissipation by internal degrees
+   of freedom in particle collisions*, Dissertation, Georg-August-Universität
+   Göttingen (2000).
 """
 
 from __future__ import annotations

@@ -1,4 +1,11 @@
-"""Monte-Carlo histograms of p_β(ε) from the memory equation (thesis sec. 2.4.1, Fig. 2.2a)."""
+"""Monte-Carlo histograms of p_β(ε) from the memory equation (thesis sec. 2.4.1, Fig. 2.2a).
+
+References
+----------
+.. [1] T. Aspelmeier, *Microscopic models of energy dissipation by internal degrees
+   of freedom in particle collisions*, Dissertation, Georg-August-Universität
+   Göttingen (2000).
+"""
 
 from __future__ import annotations
 

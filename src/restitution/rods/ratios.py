@@ -3,6 +3,12 @@
 For rational γ = p/s with coprime p ≤ s the bath noise q(τ) is periodic with
 period p + s, which bounds the collision time (sec. 2.2.3) and the coefficient
 of restitution, ξ ≤ ε ≤ 1/ξ with ξ = 1/(p + s − 1) (eqs. 2.32–2.35).
+
+References
+----------
+.. [1] T. Aspelmeier, *Microscopic models of energy dissipation by internal degrees
+   of freedom in particle collisions*, Dissertation, Georg-August-Universität
+   Göttingen (2000).
 """
 
 from __future__ import annotations
@@ -12,7 +18,7 @@ import numbers
 from fractions import Fraction
 from typing import NamedTuple
 
-__all__ = ["LengthRatio", "parse_gamma"]
+__all__ = ["LengthRatio", "parse_gamma", "parse_gamma_tag"]
 
 
 class LengthRatio(NamedTuple):
@@ -116,3 +122,15 @@ def parse_gamma(gamma) -> LengthRatio:
     p, s = value.numerator, value.denominator
     assert math.gcd(p, s) == 1
     return LengthRatio(p, s)
+
+
+def parse_gamma_tag(tag) -> LengthRatio:
+    """Parse the file-name tag ``"p-s"`` of :attr:`LengthRatio.tag` (e.g. ``"4-5"``).
+
+    The tag's p and s need not be in lowest terms; the ratio is reduced and must
+    satisfy 0 < p/s ≤ 1, as in :func:`parse_gamma`.
+    """
+    parts = str(tag).split("-")
+    if len(parts) != 2 or not all(part.isdigit() for part in parts):
+        raise ValueError(f"gamma tag {tag!r} is not of the form 'p-s' (e.g. '4-5')")
+    return parse_gamma((int(parts[0]), int(parts[1])))

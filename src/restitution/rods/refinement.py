@@ -20,7 +20,7 @@ construction), a leaf's points one after the other. So the fine path is a
 pure function of the coarse noise and a counter-based generator keyed by
 (collision, bridge, phase cell, fine offset): a node can be drawn on demand,
 in any order, and again when its phase cell recurs (q_i has period Γ_i; the
-window p + s holds s or p of them). The cost grows only like a power ≈ 0.35 of
+window p + s holds s or p of them). The cost grows only like a small power of
 the resolution where the noise is large (small β), since only the nodes near a
 crossing of the threshold are entered. That lets the default grid follow
 Δτ ∝ β down to β → 0, where a plain grid leaves an atom at ε = 1/ξ.
@@ -33,6 +33,12 @@ approach and the first fine point above the level are searched only in nodes
 the bound cannot exclude. w itself is kept as its list of changes (it is a
 step function), read by each memory term through a pointer that only moves
 forward.
+
+References
+----------
+.. [1] T. Aspelmeier, *Microscopic models of energy dissipation by internal degrees
+   of freedom in particle collisions*, Dissertation, Georg-August-Universität
+   Göttingen (2000).
 """
 
 from __future__ import annotations
@@ -280,8 +286,8 @@ def solve_refined(zc_short, zc_long, u, key, sd_short, sd_long, crit, grid):
     cannot exclude that the sweep's threshold is reached inside it.
 
     Everything is in this one function on purpose: numba reference-counts
-    the arrays passed to helpers, inlined or not, and that cost ~100 ns per
-    fine point, ten times the work itself.
+    the arrays passed to helpers, inlined or not, and that costs more per fine
+    point than the work itself.
     """
     fine_step = grid.fine_step
     m = grid.factor

@@ -9,8 +9,14 @@
   bilinear in (log β, u); monotone in u, so a value never leaves [ξ, 1/ξ].
   Its largest error in the distribution function, max |D_β(ε̂(u)) − u|, is
   measured when it is built and stored with it (default grid: 561 × 1193
-  nodes, 3.5e-5). Draws at β outside the table's range fall back to
+  nodes; its error: docs/analytic-pbeta.md). Draws at β outside the table's range fall back to
   inversion, never to a clipped β.
+
+References
+----------
+.. [1] T. Aspelmeier, *Microscopic models of energy dissipation by internal degrees
+   of freedom in particle collisions*, Dissertation, Georg-August-Universität
+   Göttingen (2000).
 """
 
 from __future__ import annotations

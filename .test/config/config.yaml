@@ -1,5 +1,7 @@
-# Tiny sizes that walk every rule of the workflow in CI (seconds, not minutes). A whole
-# configuration, not an overlay: run it with --replace-workflow-config (README).
+# Tiny sizes that walk every rule of the workflow in CI. Run from the repository root:
+#   snakemake --cores all --directory .test
+# (outputs in .test/results/smoke/). Every key is documented in
+# workflow/schemas/config.schema.yaml.
 run_name: smoke
 base_seed: 7
 
