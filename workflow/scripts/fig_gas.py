@@ -113,8 +113,8 @@ def fig_3_13(fig):
 
 
 def fig_3_4(fig):
-    ds = run("exact") if run("exact") is not None and "snapshot_time" in run("exact").dims else (
-        run("approximate"))
+    # The rule passes the exact run if it has snapshots, else the approximate one.
+    ds = run("exact") if "exact" in INPUT else run("approximate")
     axes = fig.subplots(1, max(1, ds.snapshot_time.size), squeeze=False)[0]
     for ax, k in zip(axes, range(ds.snapshot_time.size), strict=False):
         phase_space(ax, ds, k, f"Fig. 3.4: t = {float(ds.snapshot_time[k]):g}, {label(ds)}")

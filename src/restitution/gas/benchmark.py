@@ -1,11 +1,4 @@
-"""Cost per collision of the event loop: tournament tree against the thesis' O(N) scan.
-
-References
-----------
-.. [1] T. Aspelmeier, *Microscopic models of energy dissipation by internal degrees
-   of freedom in particle collisions*, Dissertation, Georg-August-Universität
-   Göttingen (2000).
-"""
+"""Cost per collision of the event loop: tournament tree against the thesis' O(N) scan."""
 
 from __future__ import annotations
 

@@ -7,12 +7,6 @@ collision of pair i changes the leaves i−1, i, i+1, which share all but their
 lowest ancestors: :func:`tree_update_range` recomputes the few nodes above a
 contiguous run of leaves level by level, O(log N) for the three together —
 cheaper than three independent heap updates, and with no position bookkeeping.
-
-References
-----------
-.. [1] T. Aspelmeier, *Microscopic models of energy dissipation by internal degrees
-   of freedom in particle collisions*, Dissertation, Georg-August-Universität
-   Göttingen (2000).
 """
 
 from __future__ import annotations

@@ -19,12 +19,6 @@ that the memory terms do not cancel), so :func:`extrapolate_bias` fits
 
 to the paired differences and reports a r^−½ + b r^−1, the bias against the
 continuum, with its standard error.
-
-References
-----------
-.. [1] T. Aspelmeier, *Microscopic models of energy dissipation by internal degrees
-   of freedom in particle collisions*, Dissertation, Georg-August-Universität
-   Göttingen (2000).
 """
 
 from __future__ import annotations
