@@ -16,6 +16,7 @@ from .memory_equation import (
     sample_exact,
     solve_from_noise,
 )
+from .modes import collide_modes
 from .ratios import LengthRatio, parse_gamma
 from .sampling import build_table, sample_analytic
 
@@ -25,6 +26,7 @@ __all__ = [
     "analytic_cdf",
     "analytic_pdf",
     "build_table",
+    "collide_modes",
     "collision_trajectory",
     "default_resolution",
     "fit_analytic",

@@ -1,0 +1,725 @@
+"""Finite-mode rods: a collision as a sequence of δ-collisions (thesis ch. 4.1–4.3).
+
+Two free elastic rods of lengths l₁ = γ l₂ (same material, sound speed c), each with
+its N_mod lowest free–free longitudinal modes, collide end to end through a hard core.
+In the hard-core limit at finite N_mod the collision is a finite sequence of
+δ-collisions (eq. 4.1, App. B): at each contact the endpoints' relative velocity
+reverses (4.8), the relative centre-of-mass velocity changes by (4.19)
+
+    C = −2 ṙ(t_c⁻) / (1 + μD),   D = Σ_i (1/m_i) Σ_ν (u⁰_iν)²   (4.16),
+
+and each mode's momentum by p_iν → p_iν + C u⁰_iν μ (4.14). Between contacts the
+motion is exact: the centre-of-mass distance is linear in time and every mode a free
+harmonic oscillator.
+
+Units and normalisation (the same as :func:`~restitution.rods.sample_exact`)
+---------------------------------------------------------------------------
+Lengths in l = 2 l₁ l₂/(l₁ + l₂), times in l/c, masses in the reduced mass μ, and the
+approach speed is 1. Then the rods' masses are m_i = Γ_i (Γ₁ = 1 + γ, Γ₂ = 1 + 1/γ),
+their modes have ω_iν = c π ν / l_i = 2πν/Γ_i, and with the modes normalised so that
+the Hamiltonian is (2.1), u_iν(s) = √2 cos(πν(s + l_i/2)/l_i), the endpoint amplitudes
+of (2.2) are u⁰_1ν = −√2 (−1)^ν and u⁰_2ν = √2, so D = 2 N_mod (1/Γ₁ + 1/Γ₂) =
+2 N_mod. Thermal modes at bath temperature T_B carry T_B each (⟨p²/2m⟩ = ⟨mω²q²/2⟩ =
+T_B/2), and β = E_tr/T_B with E_tr = μ/2. The endpoint noise Q(t) = Σ u⁰_iν Q_iν(t) of
+(2.9) then has increments of variance Σ_ν 4T_B/(m_i ω_iν²) (1 − cos ω_iν τ), which sums,
+as N_mod → ∞, to τ(1 − τ/Γ_i)/(2β): the periodic Brownian bridge of (2.21) that
+:func:`~restitution.rods.sample_exact` draws, with no free factor.
+
+Representation. Each mode's displacement is q_iν(t) = Re(a_iν e^{iω_iν t}) in a frame
+fixed at the start of the collision, and c_iν = u⁰_iν a_iν, so that the vibrational
+part of the end-to-end distance (2.2) is V(t) = Re Σ_ν c_iν w_i^ν with w_i =
+e^{2πit/Γ_i}: a polynomial in one phase factor per rod. Evaluating it costs one sine
+and cosine per rod and a complex multiply-add per mode (the powers w^ν by recurrence in
+blocks), no transcendental call per mode. A δ-collision at t_c adds
+−2iC/(Γ_i ω_iν) w_i(t_c)^{−ν} to c_iν: the energy of every mode changes, |a| does not
+drift between contacts.
+
+Contact detection that cannot miss a contact
+--------------------------------------------
+Between δ-collisions the gap r(t) = R(t) − (l₁ + l₂)/2 + V(t) obeys two bounds, with
+A = Σ|c_iν| and M = Σ|c_iν| ω_iν² fixed until the next contact:
+
+    r(t + s) ≥ r(t) + ṙ(t) s − M s²/2          (|r̈| = |V̈| ≤ M),
+    r(t + s) ≥ R(t) − (l₁ + l₂)/2 + Ṙ s − A     (|V| ≤ A).
+
+The search steps from t to t + s*, s* the larger of the two bounds' first zeros, so r > 0
+on every step it takes; it converges to the first zero of r from the left, quadratically
+where r crosses it with a finite slope. A contact is a time where 0 ≤ r ≤ ``tolerance``
+and ṙ < 0. The collision is over when Ṙ > 0 and R − (l₁ + l₂)/2 ≥ A: from then on the
+second bound is positive for every s > 0, so no contact can ever follow (the modes
+are free and bounded by A, while R grows linearly).
+
+The fixed-step search of the thesis is kept as a baseline (``search="fixed"``): it
+steps by a fixed Δt and brackets a contact only where r < 0 at a step's end, so it
+misses every contact shorter than a step. It counts those it missed, with the
+rigorous search run over each of its steps, without acting on them.
+
+References
+----------
+.. [1] T. Aspelmeier, *Microscopic models of energy dissipation by internal degrees
+   of freedom in particle collisions*, Dissertation, Georg-August-Universität
+   Göttingen (2000).
+"""
+
+from __future__ import annotations
+
+import math
+import numbers
+from typing import NamedTuple
+
+import numba
+import numpy as np
+import xarray as xr
+
+from .grid import check_beta
+from .ratios import parse_gamma
+
+__all__ = [
+    "CONTACT_TOLERANCE",
+    "RodModes",
+    "collide_modes",
+    "collision_history",
+    "rod_modes",
+    "thermal_modes",
+]
+
+#: A contact is a time where the gap is at most this (units of l), closing.
+CONTACT_TOLERANCE = 1e-12
+#: Modes per block of the kernels' arrays.
+_BLOCK = 32
+#: Reassociated sums in the mode loops (SIMD), the rest exact.
+_FASTMATH = {"reassoc", "contract", "nsz"}
+#: Evaluations of the gap per collision before the search gives up (status −1).
+_MAX_EVALUATIONS = 50_000_000
+#: Status of a collision: finished, or stopped at the evaluation limit.
+_DONE, _LIMIT = 0, -1
+#: Codes of the contact searches.
+SEARCHES = {"bounded": 0, "fixed": 1}
+#: Collisions per random stream: fixed, so results never depend on n.
+_CHUNK = 64
+
+
+class RodModes(NamedTuple):
+    """The two rods' modes (units of the module docstring); built by :func:`rod_modes`.
+
+    The frequencies come in blocks, shape (n_blocks, BLOCK), mode ν at
+    [(ν − 1) // BLOCK, (ν − 1) % BLOCK], 0 past N_mod.
+    """
+
+    #: N_mod per rod.
+    n_modes: int
+    #: Masses m₁ = Γ₁, m₂ = Γ₂ (units of μ).
+    mass_short: float
+    mass_long: float
+    #: Fundamental angular frequencies 2π/Γ_i.
+    fundamental_short: float
+    fundamental_long: float
+    #: ω_iν = 2πν/Γ_i in blocks.
+    omega_short: np.ndarray
+    omega_long: np.ndarray
+    #: Endpoint amplitudes u⁰_iν of (2.5), ν = 1 … N_mod: −√2 (−1)^ν and √2.
+    endpoint_short: np.ndarray
+    endpoint_long: np.ndarray
+    #: μD of (4.16).
+    mu_d: float
+
+
+def _blocks(values):
+    """Zero-pad a per-mode array to whole blocks and reshape it (…, n_blocks, BLOCK)."""
+    n = values.shape[-1]
+    nb = max(1, -(-n // _BLOCK))
+    out = np.zeros((*values.shape[:-1], nb * _BLOCK), dtype=values.dtype)
+    out[..., :n] = values
+    return np.ascontiguousarray(out.reshape(*values.shape[:-1], nb, _BLOCK))
+
+
+def rod_modes(gamma, n_modes) -> RodModes:
+    """The free–free longitudinal modes of both rods (see module docstring)."""
+    ratio = parse_gamma(gamma)
+    if not (isinstance(n_modes, numbers.Integral) and not isinstance(n_modes, bool)
+            and n_modes >= 0):  # fmt: skip
+        raise ValueError(f"n_modes must be an integer >= 0 (got {n_modes!r})")
+    nu = np.arange(1, int(n_modes) + 1, dtype=float)
+    g1, g2 = ratio.period_short, ratio.period_long
+    u_short = -math.sqrt(2.0) * (-1.0) ** nu
+    u_long = np.full(nu.size, math.sqrt(2.0))
+    mu_d = float(np.sum(u_short**2) / g1 + np.sum(u_long**2) / g2)
+    return RodModes(int(n_modes), g1, g2, 2 * np.pi / g1, 2 * np.pi / g2,
+                    _blocks(2 * np.pi * nu / g1), _blocks(2 * np.pi * nu / g2), u_short,
+                    u_long, mu_d)  # fmt: skip
+
+
+def thermal_modes(modes: RodModes, beta, rng, n):
+    """Complex amplitudes a_iν of ``n`` thermal initial states at β = E_tr/T_B.
+
+    q ~ N(0, T_B/(m ω²)) and p ~ N(0, m T_B) independently for every mode, T_B = 1/(2β)
+    (E_tr = 1/2); a = q − i p/(m ω). ``beta = inf``: rods at rest inside (a = 0).
+    Returns (a_short, a_long), each of shape (n, N_mod).
+    """
+    shape = (n, modes.n_modes)
+    z = rng.standard_normal((4, *shape))  # always drawn, so streams do not depend on β
+    if math.isinf(beta):
+        return np.zeros(shape, complex), np.zeros(shape, complex)
+    temperature = 0.5 / beta
+    nu = np.arange(1, modes.n_modes + 1)
+    rods = ((modes.mass_short, modes.fundamental_short), (modes.mass_long, modes.fundamental_long))
+    out = []
+    for k, (mass, fundamental) in enumerate(rods):
+        amplitude = np.sqrt(temperature / mass) / (fundamental * nu)  # sd of q and of p/(mω)
+        out.append(amplitude * (z[2 * k] - 1j * z[2 * k + 1]))
+    return out[0], out[1]
+
+
+# --------------------------------------------------------------------------------------
+# numba kernels
+# --------------------------------------------------------------------------------------
+#
+# Each rod's coefficients c = u⁰ a sit in arrays of shape (n_blocks, BLOCK), modes
+# ν = k·BLOCK + j + 1, zero-padded past N_mod. Every kernel loops over (k, j) from
+# range(0, …), so numba needs no wrap-around checks and the inner loops vectorise; and
+# no kernel passes arrays to helpers in its hot loops (numba reference-counts them).
+
+
+@numba.njit(cache=True, nogil=True, fastmath=_FASTMATH)
+def _rod_sums(c_re, c_im, omega1, t, s_re, s_im, cum_v, cum_dv):
+    """Partial sums of one rod's V(t) = Re Σ c_ν w^ν and V̇(t), w = e^{iω₁t}.
+
+    cum_v[k], cum_dv[k]: the sums over blocks 0 … k−1 (cum_*[n_blocks] = the total).
+    The powers: w^{kB+j+1} = w^{kB} · w^{j+1}, the block's w^{kB} factored out of its
+    sum, both built by recurrence (error ≤ (n_blocks + B) roundings).
+    """
+    nb, bsz = c_re.shape
+    theta = omega1 * t
+    # s[j] = w^{j+1} by doubling: s[m + j] = s[j] · w^m for m = 1, 2, 4, … (each pass
+    # vectorises; log2(B) roundings).
+    s_re[0] = math.cos(theta)
+    s_im[0] = math.sin(theta)
+    m = 1
+    while m < bsz:
+        wr = s_re[m - 1]
+        wi = s_im[m - 1]
+        for j in range(m):
+            s_re[m + j] = s_re[j] * wr - s_im[j] * wi
+            s_im[m + j] = s_re[j] * wi + s_im[j] * wr
+        m *= 2
+    step_r = math.cos(bsz * theta)
+    step_i = math.sin(bsz * theta)
+    br = 1.0
+    bi = 0.0
+    v = 0.0
+    dv = 0.0
+    cum_v[0] = 0.0
+    cum_dv[0] = 0.0
+    for k in range(nb):
+        dr = 0.0
+        di = 0.0
+        er = 0.0
+        ei = 0.0
+        nu0 = k * bsz + 1.0
+        for j in range(bsz):
+            a = c_re[k, j]
+            b = c_im[k, j]
+            pr = a * s_re[j] - b * s_im[j]
+            pi = a * s_im[j] + b * s_re[j]
+            dr += pr
+            di += pi
+            er += j * pr
+            ei += j * pi
+        # Σ_block c w^ν = base·D and Σ_block ν c w^ν = base·(ν₀ D + E)
+        v += br * dr - bi * di
+        dv -= omega1 * (br * (nu0 * di + ei) + bi * (nu0 * dr + er))
+        cum_v[k + 1] = v
+        cum_dv[k + 1] = dv
+        br, bi = br * step_r - bi * step_i, br * step_i + bi * step_r
+    return v, dv
+
+
+@numba.njit(cache=True, nogil=True)
+def _rod_bounds(c_re, c_im, omega, amp_high, curv_low):
+    """Per cut k: amp_high[k] = Σ_{blocks ≥ k} |c| (bounds |V_high|) and curv_low[k] =
+    Σ_{blocks < k} |c| ω² (bounds |V̈_low|); the total amplitude is amp_high[0]."""
+    nb, bsz = c_re.shape
+    amp = np.empty(nb)
+    curv = 0.0
+    curv_low[0] = 0.0
+    for k in range(nb):
+        a_k = 0.0
+        m_k = 0.0
+        for j in range(bsz):
+            size = math.sqrt(c_re[k, j] ** 2 + c_im[k, j] ** 2)
+            a_k += size
+            m_k += size * omega[k, j] * omega[k, j]
+        amp[k] = a_k
+        curv += m_k
+        curv_low[k + 1] = curv
+    amp_high[nb] = 0.0
+    for k in range(nb - 1, -1, -1):
+        amp_high[k] = amp_high[k + 1] + amp[k]
+
+
+@numba.njit(cache=True, nogil=True)
+def _kick_rod(c_re, c_im, omega, mass, omega1, t, big_c):
+    """Δc_ν = −2iC/(m ω_ν) w(t)^{−ν} (from Δp_ν = C u⁰_ν μ, eq. 4.14, and |u⁰|² = 2)."""
+    nb, bsz = c_re.shape
+    theta = omega1 * t
+    wr = math.cos(theta)
+    wi = math.sin(theta)
+    step_r = math.cos(bsz * theta)
+    step_i = math.sin(bsz * theta)
+    br = wr  # w^{kB+1}
+    bi = wi
+    f = 2.0 * big_c / mass
+    for k in range(nb):
+        pr = br
+        pi = bi
+        for j in range(bsz):
+            w_nu = omega[k, j]
+            if w_nu > 0.0:  # padded modes stay zero
+                # −i f/ω · conj(p) = (−f/ω)(pi + i pr)
+                g = -f / w_nu
+                c_re[k, j] += g * pi
+                c_im[k, j] += g * pr
+            pr, pi = pr * wr - pi * wi, pr * wi + pi * wr
+        br, bi = br * step_r - bi * step_i, br * step_i + bi * step_r
+
+
+@numba.njit(cache=True, nogil=True)
+def _quadratic_step(margin, slope, curvature):
+    """First zero of margin + slope s − curvature s²/2 (margin ≥ 0), inf if none."""
+    if curvature > 0.0:
+        return (slope + math.sqrt(max(slope * slope + 2.0 * curvature * margin, 0.0))) / curvature
+    if slope >= 0.0:
+        return np.inf
+    return margin / -slope
+
+
+@numba.njit(cache=True, nogil=True)
+def _safe_step(separation, velocity, cum_v1, cum_dv1, cum_v2, cum_dv2, amp1, curv1, amp2,
+               curv2):  # fmt: skip
+    """The longest step over which r > 0 is certified, over every split of the modes.
+
+    For a cut k the modes below it obey |V̈_low| ≤ curv_low[k] and those above
+    |V_high| ≤ amp_high[k], so r(t + s) ≥ separation + V_low(t) − A_high +
+    (Ṙ + V̇_low(t)) s − curv_low s²/2. k = n_blocks is the plain Taylor bound, k = 0
+    the amplitude bound; each certifies r > 0 up to its first zero, so their maximum
+    does too.
+    """
+    best = 0.0
+    for k in range(cum_v1.shape[0]):
+        margin = separation + cum_v1[k] + cum_v2[k] - amp1[k] - amp2[k]
+        if margin < 0.0:
+            continue
+        step = _quadratic_step(margin, velocity + cum_dv1[k] + cum_dv2[k], curv1[k] + curv2[k])
+        if step > best:
+            best = step
+    return best
+
+
+class _Work(NamedTuple):
+    """Scratch of one collision: power tables, partial sums, bounds (per rod)."""
+
+    s_re: np.ndarray
+    s_im: np.ndarray
+    cum_v1: np.ndarray
+    cum_dv1: np.ndarray
+    cum_v2: np.ndarray
+    cum_dv2: np.ndarray
+    amp1: np.ndarray
+    curv1: np.ndarray
+    amp2: np.ndarray
+    curv2: np.ndarray
+
+
+def _work(n_blocks):
+    n = n_blocks + 1
+    return _Work(np.empty(_BLOCK), np.empty(_BLOCK), *(np.zeros(n) for _ in range(8)))
+
+
+@numba.njit(cache=True, nogil=True, fastmath=_FASTMATH)
+def _search(t, t_end, sep0, vel, t0, c1r, c1i, c2r, c2i, modes, work, tolerance, counters):
+    """The first contact in [t, t_end) by certified steps: (time, ṙ there), (t_end, inf)
+    if none, (t, nan) at the evaluation limit.
+
+    The evaluation of :func:`_rod_sums` and the step of :func:`_safe_step` are written
+    out here for both rods: numba reference-counts the arrays passed to helpers, which
+    would cost more than the evaluation of a few hundred modes.
+    """
+    nb, bsz = c1r.shape
+    s_re, s_im = work.s_re, work.s_im
+    cum_v1, cum_dv1, cum_v2, cum_dv2 = work.cum_v1, work.cum_dv1, work.cum_v2, work.cum_dv2
+    amp1, curv1, amp2, curv2 = work.amp1, work.curv1, work.amp2, work.curv2
+    while True:
+        gap = sep0 + vel * (t - t0)
+        rate = vel
+        for rod in range(2):
+            if rod == 0:
+                c_re, c_im, cum_v, cum_dv = c1r, c1i, cum_v1, cum_dv1
+                omega1 = modes.fundamental_short
+            else:
+                c_re, c_im, cum_v, cum_dv = c2r, c2i, cum_v2, cum_dv2
+                omega1 = modes.fundamental_long
+            theta = omega1 * t
+            s_re[0] = math.cos(theta)
+            s_im[0] = math.sin(theta)
+            m = 1
+            while m < bsz:
+                wr = s_re[m - 1]
+                wi = s_im[m - 1]
+                for j in range(m):
+                    s_re[m + j] = s_re[j] * wr - s_im[j] * wi
+                    s_im[m + j] = s_re[j] * wi + s_im[j] * wr
+                m *= 2
+            step_r = s_re[bsz - 1]  # w^B
+            step_i = s_im[bsz - 1]
+            br = 1.0
+            bi = 0.0
+            v = 0.0
+            dv = 0.0
+            cum_v[0] = 0.0
+            cum_dv[0] = 0.0
+            for k in range(nb):
+                dr = 0.0
+                di = 0.0
+                er = 0.0
+                ei = 0.0
+                for j in range(bsz):
+                    a = c_re[k, j]
+                    b = c_im[k, j]
+                    pr = a * s_re[j] - b * s_im[j]
+                    pi = a * s_im[j] + b * s_re[j]
+                    dr += pr
+                    di += pi
+                    er += j * pr
+                    ei += j * pi
+                nu0 = k * bsz + 1.0
+                v += br * dr - bi * di
+                dv -= omega1 * (br * (nu0 * di + ei) + bi * (nu0 * dr + er))
+                cum_v[k + 1] = v
+                cum_dv[k + 1] = dv
+                br, bi = br * step_r - bi * step_i, br * step_i + bi * step_r
+            gap += v
+            rate += dv
+        counters[0] += 1
+        if gap <= tolerance and rate < 0.0:
+            return t, rate
+        if counters[0] > _MAX_EVALUATIONS:
+            return t, np.nan
+        separation = sep0 + vel * (t - t0)
+        best = 0.0
+        for k in range(nb + 1):
+            margin = separation + cum_v1[k] + cum_v2[k] - amp1[k] - amp2[k]
+            if margin < 0.0:
+                continue
+            slope = vel + cum_dv1[k] + cum_dv2[k]
+            curvature = curv1[k] + curv2[k]
+            if curvature > 0.0:
+                step = (slope + math.sqrt(max(slope * slope + 2.0 * curvature * margin, 0.0))) / (
+                    curvature
+                )
+            elif slope >= 0.0:
+                step = np.inf
+            else:
+                step = margin / -slope
+            if step > best:
+                best = step
+        if best == np.inf or t + best >= t_end:
+            return t_end, np.inf
+        if best <= 0.0:  # a grazing touch, r = ṙ = 0 to rounding: move on by a hair
+            best = 1e-15 * max(1.0, abs(t))
+        t += best
+
+
+@numba.njit(cache=True, nogil=True)
+def _gap(t, sep0, vel, t0, c1r, c1i, c2r, c2i, modes, work):
+    """r(t) and ṙ(t)."""
+    v1, dv1 = _rod_sums(c1r, c1i, modes.fundamental_short, t, work.s_re, work.s_im,
+                        work.cum_v1, work.cum_dv1)  # fmt: skip
+    v2, dv2 = _rod_sums(c2r, c2i, modes.fundamental_long, t, work.s_re, work.s_im,
+                        work.cum_v2, work.cum_dv2)  # fmt: skip
+    return sep0 + vel * (t - t0) + v1 + v2, vel + dv1 + dv2
+
+
+@numba.njit(cache=True, nogil=True)
+def _fixed_search(t, sep0, vel, t0, c1r, c1i, c2r, c2i, modes, work, tolerance, fixed_step,
+                  counters):  # fmt: skip
+    """The thesis' search: fixed steps; a contact only where r < 0 at a step's end,
+    bisected in that step. Counts in counters[1] the contacts it stepped over."""
+    probe = np.zeros(1, dtype=np.int64)
+    while True:
+        if counters[0] > _MAX_EVALUATIONS:
+            return t, np.nan
+        separation = sep0 + vel * (t - t0)
+        if vel > 0.0 and separation >= work.amp1[0] + work.amp2[0]:
+            return t, np.inf  # separated forever
+        gap_b, _ = _gap(t + fixed_step, sep0, vel, t0, c1r, c1i, c2r, c2i, modes, work)
+        counters[0] += 1
+        if gap_b < 0.0:
+            lo = t
+            hi = t + fixed_step
+            for _ in range(200):
+                mid = 0.5 * (lo + hi)
+                g_mid, _ = _gap(mid, sep0, vel, t0, c1r, c1i, c2r, c2i, modes, work)
+                counters[0] += 1
+                if g_mid < 0.0:
+                    hi = mid
+                else:
+                    lo = mid
+                if hi - lo <= 1e-15 * max(1.0, abs(hi)):
+                    break
+            _, rate = _gap(lo, sep0, vel, t0, c1r, c1i, c2r, c2i, modes, work)
+            counters[0] += 1
+            return lo, rate
+        # What the fixed step did not see: a contact inside this step.
+        _, rate_m = _search(t, t + fixed_step, sep0, vel, t0, c1r, c1i, c2r, c2i, modes, work,
+                            tolerance, probe)  # fmt: skip
+        if rate_m < 0.0:
+            counters[1] += 1
+        t += fixed_step
+
+
+@numba.njit(cache=True, nogil=True)
+def _collide(c1r, c1i, c2r, c2i, modes, search, fixed_step, tolerance, record, history):
+    """One collision from t = 0 at approach speed 1, modes in place; returns (ε, status).
+
+    ``record``: [δ-collisions, evaluations, first contact, last contact, missed
+    contacts]. ``history`` (m, 3): time, C and Ṙ after each of the first m δ-collisions.
+    """
+    nb = c1r.shape[0]
+    work = _Work(np.empty(_BLOCK), np.empty(_BLOCK), np.zeros(nb + 1), np.zeros(nb + 1),
+                 np.zeros(nb + 1), np.zeros(nb + 1), np.zeros(nb + 1), np.zeros(nb + 1),
+                 np.zeros(nb + 1), np.zeros(nb + 1))  # fmt: skip
+    counters = np.zeros(2, dtype=np.int64)
+    _rod_bounds(c1r, c1i, modes.omega_short, work.amp1, work.curv1)
+    _rod_bounds(c2r, c2i, modes.omega_long, work.amp2, work.curv2)
+    # Start where no contact can yet have happened: R − (l₁ + l₂)/2 = Σ|c| (the rods
+    # come from far away, and their thermal modes are stationary, so this is any time).
+    sep0 = work.amp1[0] + work.amp2[0]
+    t0 = 0.0
+    t = 0.0
+    vel = -1.0
+    kicks = 0
+    first = np.nan
+    last = np.nan
+    status = _DONE
+    while True:
+        if vel > 0.0 and sep0 + vel * (t - t0) >= work.amp1[0] + work.amp2[0]:
+            break  # no contact can follow (module docstring)
+        if search == 0:
+            t_c, rate = _search(t, np.inf, sep0, vel, t0, c1r, c1i, c2r, c2i, modes, work,
+                                tolerance, counters)  # fmt: skip
+        else:
+            t_c, rate = _fixed_search(t, sep0, vel, t0, c1r, c1i, c2r, c2i, modes, work,
+                                      tolerance, fixed_step, counters)  # fmt: skip
+        if rate != rate:
+            status = _LIMIT
+            break
+        if not rate < 0.0:
+            break  # separated forever
+        # The δ-collision (4.1), (4.14), (4.19) at t_c.
+        big_c = -2.0 * rate / (1.0 + modes.mu_d)
+        _kick_rod(c1r, c1i, modes.omega_short, modes.mass_short, modes.fundamental_short, t_c,
+                  big_c)  # fmt: skip
+        _kick_rod(c2r, c2i, modes.omega_long, modes.mass_long, modes.fundamental_long, t_c,
+                  big_c)  # fmt: skip
+        _rod_bounds(c1r, c1i, modes.omega_short, work.amp1, work.curv1)
+        _rod_bounds(c2r, c2i, modes.omega_long, work.amp2, work.curv2)
+        sep0 = sep0 + vel * (t_c - t0)
+        t0 = t_c
+        t = t_c
+        vel += big_c
+        if kicks < history.shape[0]:
+            history[kicks, 0] = t_c
+            history[kicks, 1] = big_c
+            history[kicks, 2] = vel
+        kicks += 1
+        if kicks == 1:
+            first = t_c
+        last = t_c
+    record[0] = kicks
+    record[1] = counters[0]
+    record[2] = first
+    record[3] = last
+    record[4] = counters[1]
+    return vel, status
+
+
+@numba.njit(cache=True, nogil=True)
+def _vibrational_energy(c_re, c_im, mass, omega):
+    """Σ m ω² |a|²/2 with |a|² = |c|²/(u⁰)² = |c|²/2."""
+    e = 0.0
+    nb, bsz = c_re.shape
+    for k in range(nb):
+        for j in range(bsz):
+            e += 0.25 * mass * omega[k, j] ** 2 * (c_re[k, j] ** 2 + c_im[k, j] ** 2)
+    return e
+
+
+@numba.njit(cache=True, nogil=True)
+def _collide_batch(c_short, c_long, modes, search, fixed_step, tolerance, out, records,
+                   energy_error):  # fmt: skip
+    history = np.zeros((0, 3))
+    for r in range(out.shape[0]):
+        c1r = c_short[r].real.copy()
+        c1i = c_short[r].imag.copy()
+        c2r = c_long[r].real.copy()
+        c2i = c_long[r].imag.copy()
+        e_before = (
+            0.5
+            + _vibrational_energy(c1r, c1i, modes.mass_short, modes.omega_short)
+            + (_vibrational_energy(c2r, c2i, modes.mass_long, modes.omega_long))
+        )
+        vel, status = _collide(c1r, c1i, c2r, c2i, modes, search, fixed_step, tolerance,
+                               records[r], history)  # fmt: skip
+        e_after = (
+            0.5 * vel * vel
+            + _vibrational_energy(c1r, c1i, modes.mass_short, modes.omega_short)
+            + (_vibrational_energy(c2r, c2i, modes.mass_long, modes.omega_long))
+        )
+        energy_error[r] = (e_after - e_before) / e_before
+        out[r] = vel if status == _DONE else np.nan
+
+
+# --------------------------------------------------------------------------------------
+# public API
+# --------------------------------------------------------------------------------------
+
+
+def _parse(gamma, n_modes, beta, search, fixed_step, tolerance):
+    modes = rod_modes(gamma, n_modes)
+    beta = check_beta(beta)
+    if search not in SEARCHES:
+        raise ValueError(f"search must be one of {sorted(SEARCHES)} (got {search!r})")
+    if search == "fixed":
+        if fixed_step is None or not fixed_step > 0:
+            raise ValueError("search='fixed' needs fixed_step > 0 (units of l/c)")
+    if not tolerance > 0:
+        raise ValueError(f"tolerance must be > 0 (got {tolerance!r})")
+    return modes, beta
+
+
+def _seeds(seed, n_chunks):
+    if isinstance(seed, np.random.SeedSequence):
+        root = seed
+    elif isinstance(seed, numbers.Integral) and not isinstance(seed, bool) and seed >= 0:
+        root = np.random.SeedSequence(int(seed))
+    else:
+        raise ValueError(
+            f"seed must be a non-negative integer or numpy.random.SeedSequence (got {seed!r})"
+        )
+    return [np.random.SeedSequence(root.entropy, spawn_key=(*root.spawn_key, i))
+            for i in range(n_chunks)]  # fmt: skip
+
+
+def collide_modes(gamma, n_modes, beta, n, *, seed, details=False, search="bounded",
+                  fixed_step=None, tolerance=CONTACT_TOLERANCE):  # fmt: skip
+    """Coefficients of restitution of finite-mode rods colliding through a hard core.
+
+    Solves the collision of ch. 4.1–4.3 exactly (module docstring): thermal modes at
+    β = E_tr/T_B, independent of the approach (the rods come from far away), then
+    δ-collisions (4.1), (4.14), (4.19) until no further contact is possible.
+
+    Parameters
+    ----------
+    gamma : str, Fraction or (int, int)
+        Length ratio l₁/l₂ = p/s, 0 < p ≤ s.
+    n_modes : int
+        N_mod, the lowest free–free modes of each rod (0: rigid rods).
+    beta : float
+        E_tr / T_B > 0, as in :func:`~restitution.rods.sample_exact`; ``inf``: rods at
+        rest inside.
+    n : int
+        Number of collisions.
+    seed : int or numpy.random.SeedSequence
+        Root of the random streams; collisions are drawn in fixed chunks, so the first
+        m of n equal those of a call with n = m.
+    details : bool
+        Return an :class:`xarray.Dataset` with, per collision, ε, the number of
+        δ-collisions, the collision duration (first to last δ-collision), the relative
+        energy error, the gap evaluations and (fixed search) the missed contacts.
+    search : {"bounded", "fixed"}
+        ``"bounded"``: safe steps that cannot miss a contact (module docstring);
+        ``"fixed"``: the baseline that steps by ``fixed_step``.
+    fixed_step : float, optional
+        Step of the fixed search (units of l/c).
+    tolerance : float
+        A contact is a time where the gap is at most this, closing (units of l).
+
+    Returns
+    -------
+    numpy.ndarray, shape (n,), or xarray.Dataset
+        ε = Ṙ_after/|Ṙ_before| per collision (NaN if a collision hit the limit of
+        gap evaluations).
+    """
+    modes, beta = _parse(gamma, n_modes, beta, search, fixed_step, tolerance)
+    if not isinstance(n, numbers.Integral) or isinstance(n, bool) or n < 1:
+        raise ValueError(f"n must be an integer >= 1 (got {n!r})")
+    n_chunks = -(-int(n) // _CHUNK)
+    seeds = _seeds(seed, n_chunks)
+    eps = np.empty(n)
+    records = np.zeros((n, 5))
+    energy_error = np.empty(n)
+    step = 0.0 if fixed_step is None else float(fixed_step)
+    for k in range(n_chunks):
+        lo, hi = k * _CHUNK, min(n, (k + 1) * _CHUNK)
+        a_short, a_long = thermal_modes(modes, beta, np.random.default_rng(seeds[k]), _CHUNK)
+        c_short = _blocks(a_short[: hi - lo] * modes.endpoint_short)
+        c_long = _blocks(a_long[: hi - lo] * modes.endpoint_long)
+        _collide_batch(c_short, c_long, modes, SEARCHES[search], step, float(tolerance),
+                       eps[lo:hi], records[lo:hi], energy_error[lo:hi])  # fmt: skip
+    if not details:
+        return eps
+    one = {"units": "1"}
+    time = {"units": "l/c"}
+    return xr.Dataset(
+        {
+            "restitution_coefficient": ("collision", eps, one | {"long_name":
+                "coefficient of restitution epsilon = R'_after / |R'_before|"}),
+            "n_contacts": ("collision", records[:, 0].astype(np.int64), one | {"long_name":
+                "delta-collisions in the collision"}),
+            "evaluations": ("collision", records[:, 1].astype(np.int64), one | {"long_name":
+                "evaluations of the gap r(t)"}),
+            "duration": ("collision", records[:, 3] - records[:, 2], time | {"long_name":
+                "time from the first to the last delta-collision"}),
+            "missed_contacts": ("collision", records[:, 4].astype(np.int64), one | {
+                "long_name": "contacts the fixed-step search stepped over"}),
+            "energy_error": ("collision", energy_error, one | {"long_name":
+                "relative change of translational + vibrational energy"}),
+        },
+        attrs={"gamma": str(parse_gamma(gamma)), "n_modes": modes.n_modes, "beta": beta,
+               "search": search, "fixed_step": step, "tolerance": float(tolerance)},
+    )  # fmt: skip
+
+
+def collision_history(gamma, n_modes, beta, *, seed, index=0, max_contacts=100_000):
+    """The δ-collisions of one collision of :func:`collide_modes` (for figures and tests).
+
+    Returns a dict: ``time``, ``impulse`` (C of each δ-collision), ``velocity`` (Ṙ after
+    it), the initial amplitudes ``a_short``, ``a_long`` (a = q − ip/(mω) at t = 0), the
+    start separation R(0) − (l₁ + l₂)/2 and ε. Collision ``index`` of the call with this
+    seed (index < 64).
+    """
+    modes, beta = _parse(gamma, n_modes, beta, "bounded", None, CONTACT_TOLERANCE)
+    if not 0 <= index < _CHUNK:
+        raise ValueError(f"index must be in [0, {_CHUNK}) (got {index!r})")
+    a_short, a_long = thermal_modes(modes, beta, np.random.default_rng(_seeds(seed, 1)[0]),
+                                    _CHUNK)  # fmt: skip
+    c1 = _blocks(a_short[index] * modes.endpoint_short)
+    c2 = _blocks(a_long[index] * modes.endpoint_long)
+    start = float(np.abs(c1).sum() + np.abs(c2).sum())
+    history = np.zeros((max_contacts, 3))
+    record = np.zeros(5)
+    vel, status = _collide(c1.real.copy(), c1.imag.copy(), c2.real.copy(), c2.imag.copy(),
+                           modes, 0, 0.0, CONTACT_TOLERANCE, record, history)  # fmt: skip
+    kicks = int(record[0])
+    if kicks > max_contacts:
+        raise ValueError(f"{kicks} delta-collisions exceed max_contacts = {max_contacts}")
+    return {
+        "time": history[:kicks, 0].copy(),
+        "impulse": history[:kicks, 1].copy(),
+        "velocity": history[:kicks, 2].copy(),
+        "a_short": a_short[index],
+        "a_long": a_long[index],
+        "start_separation": start,
+        "epsilon": vel if status == _DONE else np.nan,
+        "modes": modes,
+    }
