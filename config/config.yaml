@@ -69,3 +69,29 @@ dsf:
     fit_periods: 6
     min_periods: 10
     blocks: 4
+
+rod_modes:
+  # Ch. 4.1-4.3: two rods with N_mod free-free modes each, colliding as sequences of
+  # delta-collisions (restitution.rods.collide_modes; docs/rod-modes.md).
+  quiet:        # rods at rest inside (beta = inf): epsilon -> gamma (Saint-Venant)
+    gammas: ["4/5", "1/2", "1"]
+    n_modes: [1, 2, 3, 4, 6, 8, 12, 16, 24, 32, 48, 64, 96, 128, 192, 256, 384, 512, 768,
+              1024, 1536, 2048, 3072, 4096]
+  conjecture:   # the law of epsilon against eq. (2.18) as N_mod grows (ch. 4.2)
+    gammas: ["4/5", "1/2"]
+    betas: [1.0, 10.0]
+    n_modes: [4, 16, 64, 256, 1024]
+    samples: [20000, 20000, 10000, 4000, 1000]   # per entry of n_modes
+    reference_samples: 100000                     # of eq. (2.18), per (gamma, beta)
+    reference_resolution: 3200                    # points per unit tau (restitution.rods.grid)
+  benchmark:    # collisions/s against N_mod, bounded search
+    gamma: "4/5"
+    beta: 10.0
+    n_modes: [4, 16, 64, 256, 1024]
+    min_seconds: 2.0
+  fixed_step:   # the fixed-step search against its step (units: fastest mode's period)
+    gamma: "4/5"
+    beta: 10.0
+    n_modes: 64
+    samples: 200
+    steps: [0.01, 0.03, 0.1, 0.3, 1.0, 3.0]

@@ -158,3 +158,37 @@ def test_bad_arguments(kwargs, match):
     with pytest.raises(ValueError, match=match):
         collide_modes(args.pop("gamma"), args.pop("n_modes"), args.pop("beta"), args.pop("n"),
                       seed=0, **args)  # fmt: skip
+
+
+def test_conjecture_statistics_on_known_laws():
+    """conjecture_dataset: samples from the law itself sit below the 5 % KS floor and have
+    moment differences within their errors; a shifted law is resolved; the decay fit
+    recovers the exponent of a synthetic KS ∝ N^−0.5."""
+    import xarray as xr
+
+    from restitution.rods.conjecture import conjecture_dataset, convergence_rate
+
+    rng = np.random.default_rng(3)
+    exact = {("4/5", 1.0): rng.normal(0.9, 0.1, 20000)}
+    samples = []
+    for n_modes, shift in ((4, 0.05), (16, 0.0)):
+        ds = xr.Dataset({"restitution_coefficient": ("collision", rng.normal(0.9 + shift, 0.1,
+                                                                               4000))},
+                        attrs={"gamma": "4/5", "beta": 1.0, "n_modes": n_modes,
+                               "collisions_per_second": 1.0})  # fmt: skip
+        samples.append(ds)
+    out = conjecture_dataset(samples, exact).sel(gamma="4/5", beta=1.0)
+    same, shifted = out.sel(n_modes=16), out.sel(n_modes=4)
+    assert float(same.ks_distance) < float(same.ks_floor)
+    assert abs(float(same.mean_difference)) < 3 * float(same.mean_difference_err)
+    assert float(shifted.ks_distance) > 5 * float(shifted.ks_floor)
+    assert float(shifted.mean_difference) == pytest.approx(0.05, abs=5 * float(
+        shifted.mean_difference_err))  # fmt: skip
+    n = np.array([4, 16, 64, 256])
+    synthetic = xr.Dataset({"ks_distance": (("gamma", "beta", "n_modes"),
+                                            (0.4 * n**-0.5)[None, None, :]),
+                            "ks_floor": (("gamma", "beta", "n_modes"),
+                                         np.full((1, 1, 4), 0.01))},
+                           coords={"n_modes": n})  # fmt: skip
+    rate, err = convergence_rate(synthetic)
+    assert rate[0, 0] == pytest.approx(0.5, abs=1e-9)

@@ -50,3 +50,10 @@ dsf:
   sample_interval: 0.5
   segments: 4
   sound: {k_max: 1.0, fit_periods: 6, min_periods: 1, blocks: 2}
+
+rod_modes:
+  quiet: {gammas: ["4/5", "1"], n_modes: [1, 4, 16, 64]}
+  conjecture: {gammas: ["4/5"], betas: [10.0], n_modes: [4, 16, 64], samples: [200, 200, 100],
+               reference_samples: 2000, reference_resolution: 400}
+  benchmark: {gamma: "4/5", beta: 10.0, n_modes: [4, 16, 64], min_seconds: 0.2}
+  fixed_step: {gamma: "4/5", beta: 10.0, n_modes: 16, samples: 20, steps: [0.1, 1.0]}

@@ -65,6 +65,8 @@ def check_config(config: Mapping[str, Any]) -> None:
                   "than 16 samples per segment; lengthen t_max or use fewer segments")  # fmt: skip
         if dsf["density_modes"] > dsf["n_particles"] // 2:
             _fail("dsf.density_modes", f"must be <= n_particles/2 = {dsf['n_particles'] // 2}")
+    if "rod_modes" in config:
+        _check_rod_modes(config["rod_modes"])
     if "gas" in config:
         _check_gas(config["gas"])
         ratios = [parse_gamma(g) for g in config.get("pbeta", {}).get("gammas", [])]
@@ -124,3 +126,21 @@ def _check_pbeta(pbeta: Mapping[str, Any]) -> None:
     ratio = _gamma("pbeta.benchmark.small_beta.gamma", small["gamma"])
     if ratio.p == ratio.s:
         _fail("pbeta.benchmark.small_beta.gamma", "gamma = 1 has no grid atom to measure")
+
+
+def _check_rod_modes(rod_modes: Mapping[str, Any]) -> None:
+    for key in ("quiet", "conjecture"):
+        for i, g in enumerate(rod_modes[key]["gammas"]):
+            _gamma(f"rod_modes.{key}.gammas[{i}]", g)
+    conjecture = rod_modes["conjecture"]
+    if len(conjecture["samples"]) != len(conjecture["n_modes"]):
+        _fail("rod_modes.conjecture.samples", f"has {len(conjecture['samples'])} entries; it "
+              f"needs one per entry of rod_modes.conjecture.n_modes "
+              f"({len(conjecture['n_modes'])})")  # fmt: skip
+    for i, g in enumerate(conjecture["gammas"]):
+        _resolution(f"rod_modes.conjecture.reference_resolution (for gammas[{i}] = {g})",
+                    conjecture["reference_resolution"], parse_gamma(g))  # fmt: skip
+    for key in ("benchmark", "fixed_step"):
+        _gamma(f"rod_modes.{key}.gamma", rod_modes[key]["gamma"])
+    if min(rod_modes["benchmark"]["n_modes"]) < 1:
+        _fail("rod_modes.benchmark.n_modes", "must be >= 1 (rigid rods have nothing to time)")

@@ -174,3 +174,34 @@ def gas_figure_inputs(wildcards):
     return inputs
 
 
+
+
+# --------------------------------------------------------------------------------------
+# Ch. 4: finite-mode rods (rules in rod_modes.smk)
+# --------------------------------------------------------------------------------------
+
+ROD_MODES = config["rod_modes"]
+
+
+def beta_tag(beta):
+    """File-name tag of a beta value: "10" for 10.0, "0.5" for 0.5."""
+    return f"{float(beta):g}"
+
+
+def rod_modes_samples(n_modes):
+    """Collisions of the conjecture job at this N_mod (config lists are parallel)."""
+    conjecture = ROD_MODES["conjecture"]
+    return conjecture["samples"][conjecture["n_modes"].index(int(n_modes))]
+
+
+ROD_MODES_SAMPLES = [
+    f"{RESULTS}/rod_modes/samples/{gamma_tag(g)}_beta{beta_tag(b)}_n{n}.nc"
+    for g in ROD_MODES["conjecture"]["gammas"]
+    for b in ROD_MODES["conjecture"]["betas"]
+    for n in ROD_MODES["conjecture"]["n_modes"]
+]
+ROD_MODES_EXACT = [
+    f"{RESULTS}/rod_modes/exact_{gamma_tag(g)}_beta{beta_tag(b)}.nc"
+    for g in ROD_MODES["conjecture"]["gammas"]
+    for b in ROD_MODES["conjecture"]["betas"]
+]

@@ -7,7 +7,7 @@ description: >
   here together with its rules file.
 type: object
 additionalProperties: false
-required: [run_name, base_seed, pbeta, gas, dsf]
+required: [run_name, base_seed, pbeta, gas, dsf, rod_modes]
 properties:
   run_name:
     type: string
@@ -254,6 +254,82 @@ properties:
           fit_periods: {type: number, exclusiveMinimum: 0, description: Fitted lag window in sound periods.}
           min_periods: {type: number, minimum: 0, description: Sound periods a run must span for a mode to count.}
           blocks: {type: integer, minimum: 2, description: Blocks of the run for batch-means errors per k.}
+  rod_modes:
+    type: object
+    description: >
+      Ch. 4.1-4.3: two rods with N_mod free-free longitudinal modes each, colliding as
+      sequences of delta-collisions (restitution.rods.collide_modes).
+    additionalProperties: false
+    required: [quiet, conjecture, benchmark, fixed_step]
+    properties:
+      quiet:
+        type: object
+        description: Rods at rest inside (beta = inf), one collision per N_mod.
+        additionalProperties: false
+        required: [gammas, n_modes]
+        properties:
+          gammas: {$ref: "#/$defs/gammas"}
+          n_modes: {$ref: "#/$defs/n_modes_list"}
+      conjecture:
+        type: object
+        description: >
+          The law of epsilon of finite-mode rods against the memory equation (2.18),
+          per (gamma, beta, N_mod): one job per point.
+        additionalProperties: false
+        required: [gammas, betas, n_modes, samples, reference_samples, reference_resolution]
+        properties:
+          gammas: {$ref: "#/$defs/gammas"}
+          betas:
+            type: array
+            minItems: 1
+            uniqueItems: true
+            items: {type: number, exclusiveMinimum: 0}
+            description: beta = E_tr / T_B (dimensionless).
+          n_modes: {$ref: "#/$defs/n_modes_list"}
+          samples:
+            type: array
+            minItems: 1
+            items: {type: integer, minimum: 2}
+            description: Collisions per N_mod, one entry per entry of n_modes.
+          reference_samples:
+            type: integer
+            minimum: 2
+            description: Samples of eq. (2.18) per (gamma, beta).
+          reference_resolution:
+            type: integer
+            minimum: 1
+            description: >
+              Grid points per unit tau of the eq. (2.18) reference (a multiple of p*s for
+              every gamma; its bias: docs/memory-equation.md).
+      benchmark:
+        type: object
+        description: Collisions per second of the bounded contact search against N_mod.
+        additionalProperties: false
+        required: [gamma, beta, n_modes, min_seconds]
+        properties:
+          gamma: {type: string, pattern: "^[0-9]+(/[0-9]+)?$"}
+          beta: {type: number, exclusiveMinimum: 0}
+          n_modes: {$ref: "#/$defs/n_modes_list"}
+          min_seconds:
+            type: number
+            exclusiveMinimum: 0
+            description: Timing per N_mod at least this long (seconds).
+      fixed_step:
+        type: object
+        description: >
+          The fixed-step contact search against its step, paired with the bounded one.
+        additionalProperties: false
+        required: [gamma, beta, n_modes, samples, steps]
+        properties:
+          gamma: {type: string, pattern: "^[0-9]+(/[0-9]+)?$"}
+          beta: {type: number, exclusiveMinimum: 0}
+          n_modes: {type: integer, minimum: 1}
+          samples: {type: integer, minimum: 1}
+          steps:
+            type: array
+            minItems: 1
+            items: {type: number, exclusiveMinimum: 0}
+            description: Fixed steps in units of the period of the fastest mode.
 $defs:
   gas_run:
     type: object
@@ -273,3 +349,15 @@ $defs:
         type: array
         items: {type: number, minimum: 0}
         description: Times at which the full state is stored.
+  gammas:
+    type: array
+    minItems: 1
+    uniqueItems: true
+    items: {type: string, pattern: "^[0-9]+(/[0-9]+)?$"}
+    description: Length ratios gamma = l1/l2 = p/s, as strings "p/s" or "p".
+  n_modes_list:
+    type: array
+    minItems: 1
+    uniqueItems: true
+    items: {type: integer, minimum: 0}
+    description: N_mod, free-free modes per rod (0 - rigid rods).

@@ -441,9 +441,10 @@ def _gap(t, sep0, vel, t0, c1r, c1i, c2r, c2i, modes, work):
 
 @numba.njit(cache=True, nogil=True)
 def _fixed_search(t, sep0, vel, t0, c1r, c1i, c2r, c2i, modes, work, tolerance, fixed_step,
-                  counters):  # fmt: skip
+                  count_missed, counters):  # fmt: skip
     """The thesis' search: fixed steps; a contact only where r < 0 at a step's end,
-    bisected in that step. Counts in counters[1] the contacts it stepped over."""
+    bisected in that step. With ``count_missed``, counts in counters[1] the contacts it
+    stepped over (the bounded search over each step, which costs more than the step)."""
     probe = np.zeros(1, dtype=np.int64)
     while True:
         if counters[0] > _MAX_EVALUATIONS:
@@ -469,16 +470,17 @@ def _fixed_search(t, sep0, vel, t0, c1r, c1i, c2r, c2i, modes, work, tolerance, 
             _, rate = _gap(lo, sep0, vel, t0, c1r, c1i, c2r, c2i, modes, work)
             counters[0] += 1
             return lo, rate
-        # What the fixed step did not see: a contact inside this step.
-        _, rate_m = _search(t, t + fixed_step, sep0, vel, t0, c1r, c1i, c2r, c2i, modes, work,
-                            tolerance, probe)  # fmt: skip
-        if rate_m < 0.0:
-            counters[1] += 1
+        if count_missed:  # what the fixed step did not see: a contact inside this step
+            _, rate_m = _search(t, t + fixed_step, sep0, vel, t0, c1r, c1i, c2r, c2i, modes,
+                                work, tolerance, probe)  # fmt: skip
+            if rate_m < 0.0:
+                counters[1] += 1
         t += fixed_step
 
 
 @numba.njit(cache=True, nogil=True)
-def _collide(c1r, c1i, c2r, c2i, modes, search, fixed_step, tolerance, record, history):
+def _collide(c1r, c1i, c2r, c2i, modes, search, fixed_step, count_missed, tolerance, record,
+             history):  # fmt: skip
     """One collision from t = 0 at approach speed 1, modes in place; returns (ε, status).
 
     ``record``: [δ-collisions, evaluations, first contact, last contact, missed
@@ -509,7 +511,7 @@ def _collide(c1r, c1i, c2r, c2i, modes, search, fixed_step, tolerance, record, h
                                 tolerance, counters)  # fmt: skip
         else:
             t_c, rate = _fixed_search(t, sep0, vel, t0, c1r, c1i, c2r, c2i, modes, work,
-                                      tolerance, fixed_step, counters)  # fmt: skip
+                                      tolerance, fixed_step, count_missed, counters)  # fmt: skip
         if rate != rate:
             status = _LIMIT
             break
@@ -555,8 +557,8 @@ def _vibrational_energy(c_re, c_im, mass, omega):
 
 
 @numba.njit(cache=True, nogil=True)
-def _collide_batch(c_short, c_long, modes, search, fixed_step, tolerance, out, records,
-                   energy_error):  # fmt: skip
+def _collide_batch(c_short, c_long, modes, search, fixed_step, count_missed, tolerance, out,
+                   records, energy_error):  # fmt: skip
     history = np.zeros((0, 3))
     for r in range(out.shape[0]):
         c1r = c_short[r].real.copy()
@@ -568,8 +570,8 @@ def _collide_batch(c_short, c_long, modes, search, fixed_step, tolerance, out, r
             + _vibrational_energy(c1r, c1i, modes.mass_short, modes.omega_short)
             + (_vibrational_energy(c2r, c2i, modes.mass_long, modes.omega_long))
         )
-        vel, status = _collide(c1r, c1i, c2r, c2i, modes, search, fixed_step, tolerance,
-                               records[r], history)  # fmt: skip
+        vel, status = _collide(c1r, c1i, c2r, c2i, modes, search, fixed_step, count_missed,
+                               tolerance, records[r], history)  # fmt: skip
         e_after = (
             0.5 * vel * vel
             + _vibrational_energy(c1r, c1i, modes.mass_short, modes.omega_short)
@@ -611,7 +613,7 @@ def _seeds(seed, n_chunks):
 
 
 def collide_modes(gamma, n_modes, beta, n, *, seed, details=False, search="bounded",
-                  fixed_step=None, tolerance=CONTACT_TOLERANCE):  # fmt: skip
+                  fixed_step=None, count_missed=True, tolerance=CONTACT_TOLERANCE):  # fmt: skip
     """Coefficients of restitution of finite-mode rods colliding through a hard core.
 
     Solves the collision of ch. 4.1–4.3 exactly (module docstring): thermal modes at
@@ -641,6 +643,9 @@ def collide_modes(gamma, n_modes, beta, n, *, seed, details=False, search="bound
         ``"fixed"``: the baseline that steps by ``fixed_step``.
     fixed_step : float, optional
         Step of the fixed search (units of l/c).
+    count_missed : bool
+        With ``search="fixed"``: also run the bounded search over each fixed step to
+        count the contacts it misses (without acting on them; slower).
     tolerance : float
         A contact is a time where the gap is at most this, closing (units of l).
 
@@ -664,8 +669,9 @@ def collide_modes(gamma, n_modes, beta, n, *, seed, details=False, search="bound
         a_short, a_long = thermal_modes(modes, beta, np.random.default_rng(seeds[k]), _CHUNK)
         c_short = _blocks(a_short[: hi - lo] * modes.endpoint_short)
         c_long = _blocks(a_long[: hi - lo] * modes.endpoint_long)
-        _collide_batch(c_short, c_long, modes, SEARCHES[search], step, float(tolerance),
-                       eps[lo:hi], records[lo:hi], energy_error[lo:hi])  # fmt: skip
+        _collide_batch(c_short, c_long, modes, SEARCHES[search], step, bool(count_missed),
+                       float(tolerance), eps[lo:hi], records[lo:hi],
+                       energy_error[lo:hi])  # fmt: skip
     if not details:
         return eps
     one = {"units": "1"}
@@ -709,7 +715,7 @@ def collision_history(gamma, n_modes, beta, *, seed, index=0, max_contacts=100_0
     history = np.zeros((max_contacts, 3))
     record = np.zeros(5)
     vel, status = _collide(c1.real.copy(), c1.imag.copy(), c2.real.copy(), c2.imag.copy(),
-                           modes, 0, 0.0, CONTACT_TOLERANCE, record, history)  # fmt: skip
+                           modes, 0, 0.0, False, CONTACT_TOLERANCE, record, history)  # fmt: skip
     kicks = int(record[0])
     if kicks > max_contacts:
         raise ValueError(f"{kicks} delta-collisions exceed max_contacts = {max_contacts}")
