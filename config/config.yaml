@@ -81,7 +81,7 @@ rod_modes:
     gammas: ["4/5", "1/2"]
     betas: [1.0, 10.0]
     n_modes: [4, 16, 64, 256, 1024]
-    samples: [20000, 20000, 10000, 4000, 1000]   # per entry of n_modes
+    samples: [20000, 20000, 20000, 10000, 2000]  # per entry of n_modes
     reference_samples: 100000                     # of eq. (2.18), per (gamma, beta)
     reference_resolution: 3200                    # points per unit tau (restitution.rods.grid)
   benchmark:    # collisions/s against N_mod, bounded search

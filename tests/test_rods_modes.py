@@ -190,5 +190,5 @@ def test_conjecture_statistics_on_known_laws():
                             "ks_floor": (("gamma", "beta", "n_modes"),
                                          np.full((1, 1, 4), 0.01))},
                            coords={"n_modes": n})  # fmt: skip
-    rate, err = convergence_rate(synthetic)
+    rate = convergence_rate(synthetic)[0]
     assert rate[0, 0] == pytest.approx(0.5, abs=1e-9)

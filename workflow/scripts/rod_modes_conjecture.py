@@ -14,9 +14,9 @@ ds = conjecture_dataset(samples, exact)
 for g in ds.gamma.values:
     for b in ds.beta.values:
         row = ds.sel(gamma=g, beta=b)
-        log.info("gamma = %s, beta = %g: KS %s (floor %s), KS decay exponent %.3g", g, b,
+        log.info("gamma = %s, beta = %g: KS %s (floor %s), mean decay exponent %.3g", g, b,
                  " ".join(f"{x:.4f}" for x in row.ks_distance.values),
                  " ".join(f"{x:.4f}" for x in row.ks_floor.values),
-                 float(row.ks_decay_exponent))  # fmt: skip
+                 float(row.mean_decay_exponent))  # fmt: skip
 write_dataset(ds, snakemake.output[0], config=snakemake.config["rod_modes"]["conjecture"],  # noqa: F821
               seed=[], workflow_rule="rod_modes_conjecture")  # fmt: skip

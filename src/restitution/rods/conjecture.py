@@ -149,11 +149,15 @@ def conjecture_dataset(samples, exact):
             "long_name": "N_mod, modes per rod"}),
     }  # fmt: skip
     ds = xr.Dataset(data, coords=coords)
-    rate, rate_err = convergence_rate(ds)
-    ds["ks_decay_exponent"] = (("gamma", "beta"), rate, _ONE | {"long_name":
-        "a of KS excess ~ N_mod^-a over the resolved N_mod"})  # fmt: skip
-    ds["ks_decay_exponent_err"] = (("gamma", "beta"), rate_err, _ONE | {"long_name":
-        "standard error of ks_decay_exponent"})  # fmt: skip
+    ks_rate, ks_err, mean_rate, mean_err = convergence_rate(ds)
+    for name, value, what in (
+        ("ks_decay_exponent", ks_rate, "a of KS ~ N_mod^-a over the N_mod with KS > 2 floor"),
+        ("ks_decay_exponent_err", ks_err, "standard error of ks_decay_exponent"),
+        ("mean_decay_exponent", mean_rate,
+         "a of |mean_difference| ~ N_mod^-a over the N_mod where it exceeds 3 sigma"),
+        ("mean_decay_exponent_err", mean_err, "standard error of mean_decay_exponent"),
+    ):  # fmt: skip
+        ds[name] = (("gamma", "beta"), value, _ONE | {"long_name": what})
     return ds
 
 
@@ -166,21 +170,30 @@ def _variance_of_variance(x):
     return (m4 - var**2 * (n - 3) / (n - 1)) / n
 
 
-def convergence_rate(ds):
-    """Exponent a of KS ∝ N_mod^−a, fitted on the N_mod whose KS exceeds twice its floor.
+def _power_law(n, y, resolved):
+    """Exponent a of y ∝ n^−a on the resolved points, its standard error (NaN from two)."""
+    if resolved.sum() < 2:
+        return np.nan, np.nan
+    fit = stats.linregress(np.log(n[resolved]), np.log(y[resolved]))
+    return -fit.slope, (fit.stderr if resolved.sum() > 2 else np.nan)
 
-    Returns (a, its standard error), each of shape (gamma, beta); NaN where fewer than
-    three N_mod are resolved.
+
+def convergence_rate(ds):
+    """Exponents a of KS ∝ N_mod^−a and |Δ⟨ε⟩| ∝ N_mod^−a on the resolved N_mod.
+
+    Resolved: KS above twice its 5 % floor, |Δ⟨ε⟩| above three standard errors.
+    Returns (ks_rate, ks_err, mean_rate, mean_err), each of shape (gamma, beta); NaN
+    where fewer than two N_mod are resolved (and the error where fewer than three).
     """
     shape = ds.ks_distance.shape[:2]
-    rate = np.full(shape, np.nan)
-    err = np.full(shape, np.nan)
-    log_n = np.log(ds.n_modes.values.astype(float))
+    out = [np.full(shape, np.nan) for _ in range(4)]
+    n = ds.n_modes.values.astype(float)
     for i in range(shape[0]):
         for j in range(shape[1]):
             ks = ds.ks_distance.values[i, j]
-            ok = ks > 2 * ds.ks_floor.values[i, j]
-            if ok.sum() >= 3:
-                fit = stats.linregress(log_n[ok], np.log(ks[ok]))
-                rate[i, j], err[i, j] = -fit.slope, fit.stderr
-    return rate, err
+            out[0][i, j], out[1][i, j] = _power_law(n, ks, ks > 2 * ds.ks_floor.values[i, j])
+            if "mean_difference" in ds:
+                dm = np.abs(ds.mean_difference.values[i, j])
+                ok = dm > 3 * ds.mean_difference_err.values[i, j]
+                out[2][i, j], out[3][i, j] = _power_law(n, dm, ok)
+    return tuple(out)

@@ -36,18 +36,21 @@ drift between contacts.
 
 Contact detection that cannot miss a contact
 --------------------------------------------
-Between δ-collisions the gap r(t) = R(t) − (l₁ + l₂)/2 + V(t) obeys two bounds, with
-A = Σ|c_iν| and M = Σ|c_iν| ω_iν² fixed until the next contact:
+Between δ-collisions the gap r(t) = R(t) − (l₁ + l₂)/2 + V(t) obeys, for every split of
+the modes at a block boundary k (fixed until the next contact),
 
-    r(t + s) ≥ r(t) + ṙ(t) s − M s²/2          (|r̈| = |V̈| ≤ M),
-    r(t + s) ≥ R(t) − (l₁ + l₂)/2 + Ṙ s − A     (|V| ≤ A).
+    r(t + s) ≥ R(t) − (l₁ + l₂)/2 + V_<k(t) − A_≥k + (Ṙ + V̇_<k(t)) s − M_<k s²/2,
 
-The search steps from t to t + s*, s* the larger of the two bounds' first zeros, so r > 0
-on every step it takes; it converges to the first zero of r from the left, quadratically
-where r crosses it with a finite slope. A contact is a time where 0 ≤ r ≤ ``tolerance``
-and ṙ < 0. The collision is over when Ṙ > 0 and R − (l₁ + l₂)/2 ≥ A: from then on the
-second bound is positive for every s > 0, so no contact can ever follow (the modes
-are free and bounded by A, while R grows linearly).
+A_≥k = Σ_{ν≥k}|c_ν| bounding the modes above the cut (|V_≥k| ≤ A_≥k) and
+M_<k = Σ_{ν<k}|c_ν| ω_ν² those below (|V̈_<k| ≤ M_<k). Each split certifies r > 0 up to
+the first zero of its quadratic, and the search steps by the largest of these, so
+r > 0 on every step it takes. With every mode below the cut this is the Taylor bound,
+which converges to the first zero of r from the left, quadratically where r crosses it
+with a finite slope; with none, the amplitude bound, which jumps over the approach. A
+contact is a time where 0 ≤ r ≤ ``tolerance`` and ṙ < 0. The collision is over when
+Ṙ > 0 and R − (l₁ + l₂)/2 ≥ A = Σ|c_ν|: from then on the amplitude bound is positive for
+every s > 0, so no contact can ever follow (the modes are free and bounded by A, while
+R grows linearly).
 
 The fixed-step search of the thesis is kept as a baseline (``search="fixed"``): it
 steps by a fixed Δt and brackets a contact only where r < 0 at a step's end, so it
@@ -181,57 +184,70 @@ def thermal_modes(modes: RodModes, beta, rng, n):
 
 
 @numba.njit(cache=True, nogil=True, fastmath=_FASTMATH)
-def _rod_sums(c_re, c_im, omega1, t, s_re, s_im, cum_v, cum_dv):
-    """Partial sums of one rod's V(t) = Re Σ c_ν w^ν and V̇(t), w = e^{iω₁t}.
+def _evaluate(t, sep0, vel, t0, c1r, c1i, c2r, c2i, modes, work):
+    """The gap r(t) and its rate ṙ(t), and the partial sums of both rods' V and V̇.
 
-    cum_v[k], cum_dv[k]: the sums over blocks 0 … k−1 (cum_*[n_blocks] = the total).
-    The powers: w^{kB+j+1} = w^{kB} · w^{j+1}, the block's w^{kB} factored out of its
-    sum, both built by recurrence (error ≤ (n_blocks + B) roundings).
+    V_i(t) = Re Σ c_ν w_i^ν, w_i = e^{iω_i t}; work.cum_v1[k], work.cum_dv1[k] (and for
+    rod 2) are the sums over blocks 0 … k−1. The powers: w^{kB+j+1} = w^{kB} · w^{j+1},
+    the block's w^{kB} factored out of its sum; w^{j+1} by doubling, w^{kB} by
+    recurrence (error ≤ (n_blocks + log₂ B) roundings). One function for both rods,
+    with no helper calls in its loops: numba reference-counts the arrays passed to
+    helpers, which costs more than the evaluation of a few hundred modes.
     """
-    nb, bsz = c_re.shape
-    theta = omega1 * t
-    # s[j] = w^{j+1} by doubling: s[m + j] = s[j] · w^m for m = 1, 2, 4, … (each pass
-    # vectorises; log2(B) roundings).
-    s_re[0] = math.cos(theta)
-    s_im[0] = math.sin(theta)
-    m = 1
-    while m < bsz:
-        wr = s_re[m - 1]
-        wi = s_im[m - 1]
-        for j in range(m):
-            s_re[m + j] = s_re[j] * wr - s_im[j] * wi
-            s_im[m + j] = s_re[j] * wi + s_im[j] * wr
-        m *= 2
-    step_r = math.cos(bsz * theta)
-    step_i = math.sin(bsz * theta)
-    br = 1.0
-    bi = 0.0
-    v = 0.0
-    dv = 0.0
-    cum_v[0] = 0.0
-    cum_dv[0] = 0.0
-    for k in range(nb):
-        dr = 0.0
-        di = 0.0
-        er = 0.0
-        ei = 0.0
-        nu0 = k * bsz + 1.0
-        for j in range(bsz):
-            a = c_re[k, j]
-            b = c_im[k, j]
-            pr = a * s_re[j] - b * s_im[j]
-            pi = a * s_im[j] + b * s_re[j]
-            dr += pr
-            di += pi
-            er += j * pr
-            ei += j * pi
-        # Σ_block c w^ν = base·D and Σ_block ν c w^ν = base·(ν₀ D + E)
-        v += br * dr - bi * di
-        dv -= omega1 * (br * (nu0 * di + ei) + bi * (nu0 * dr + er))
-        cum_v[k + 1] = v
-        cum_dv[k + 1] = dv
-        br, bi = br * step_r - bi * step_i, br * step_i + bi * step_r
-    return v, dv
+    nb, bsz = c1r.shape
+    s_re, s_im = work.s_re, work.s_im
+    gap = sep0 + vel * (t - t0)
+    rate = vel
+    for rod in range(2):
+        if rod == 0:
+            c_re, c_im, cum_v, cum_dv = c1r, c1i, work.cum_v1, work.cum_dv1
+            omega1 = modes.fundamental_short
+        else:
+            c_re, c_im, cum_v, cum_dv = c2r, c2i, work.cum_v2, work.cum_dv2
+            omega1 = modes.fundamental_long
+        theta = omega1 * t
+        s_re[0] = math.cos(theta)
+        s_im[0] = math.sin(theta)
+        m = 1
+        while m < bsz:  # s[m + j] = s[j] · w^m: each pass vectorises
+            wr = s_re[m - 1]
+            wi = s_im[m - 1]
+            for j in range(m):
+                s_re[m + j] = s_re[j] * wr - s_im[j] * wi
+                s_im[m + j] = s_re[j] * wi + s_im[j] * wr
+            m *= 2
+        step_r = s_re[bsz - 1]  # w^B
+        step_i = s_im[bsz - 1]
+        br = 1.0
+        bi = 0.0
+        v = 0.0
+        dv = 0.0
+        cum_v[0] = 0.0
+        cum_dv[0] = 0.0
+        for k in range(nb):
+            dr = 0.0
+            di = 0.0
+            er = 0.0
+            ei = 0.0
+            for j in range(bsz):
+                a = c_re[k, j]
+                b = c_im[k, j]
+                pr = a * s_re[j] - b * s_im[j]
+                pi = a * s_im[j] + b * s_re[j]
+                dr += pr
+                di += pi
+                er += j * pr
+                ei += j * pi
+            # Σ_block c w^ν = base·D and Σ_block ν c w^ν = base·(ν₀ D + E)
+            nu0 = k * bsz + 1.0
+            v += br * dr - bi * di
+            dv -= omega1 * (br * (nu0 * di + ei) + bi * (nu0 * dr + er))
+            cum_v[k + 1] = v
+            cum_dv[k + 1] = dv
+            br, bi = br * step_r - bi * step_i, br * step_i + bi * step_r
+        gap += v
+        rate += dv
+    return gap, rate
 
 
 @numba.njit(cache=True, nogil=True)
@@ -283,38 +299,6 @@ def _kick_rod(c_re, c_im, omega, mass, omega1, t, big_c):
         br, bi = br * step_r - bi * step_i, br * step_i + bi * step_r
 
 
-@numba.njit(cache=True, nogil=True)
-def _quadratic_step(margin, slope, curvature):
-    """First zero of margin + slope s − curvature s²/2 (margin ≥ 0), inf if none."""
-    if curvature > 0.0:
-        return (slope + math.sqrt(max(slope * slope + 2.0 * curvature * margin, 0.0))) / curvature
-    if slope >= 0.0:
-        return np.inf
-    return margin / -slope
-
-
-@numba.njit(cache=True, nogil=True)
-def _safe_step(separation, velocity, cum_v1, cum_dv1, cum_v2, cum_dv2, amp1, curv1, amp2,
-               curv2):  # fmt: skip
-    """The longest step over which r > 0 is certified, over every split of the modes.
-
-    For a cut k the modes below it obey |V̈_low| ≤ curv_low[k] and those above
-    |V_high| ≤ amp_high[k], so r(t + s) ≥ separation + V_low(t) − A_high +
-    (Ṙ + V̇_low(t)) s − curv_low s²/2. k = n_blocks is the plain Taylor bound, k = 0
-    the amplitude bound; each certifies r > 0 up to its first zero, so their maximum
-    does too.
-    """
-    best = 0.0
-    for k in range(cum_v1.shape[0]):
-        margin = separation + cum_v1[k] + cum_v2[k] - amp1[k] - amp2[k]
-        if margin < 0.0:
-            continue
-        step = _quadratic_step(margin, velocity + cum_dv1[k] + cum_dv2[k], curv1[k] + curv2[k])
-        if step > best:
-            best = step
-    return best
-
-
 class _Work(NamedTuple):
     """Scratch of one collision: power tables, partial sums, bounds (per rod)."""
 
@@ -330,75 +314,21 @@ class _Work(NamedTuple):
     curv2: np.ndarray
 
 
-def _work(n_blocks):
-    n = n_blocks + 1
-    return _Work(np.empty(_BLOCK), np.empty(_BLOCK), *(np.zeros(n) for _ in range(8)))
-
-
-@numba.njit(cache=True, nogil=True, fastmath=_FASTMATH)
+@numba.njit(cache=True, nogil=True)
 def _search(t, t_end, sep0, vel, t0, c1r, c1i, c2r, c2i, modes, work, tolerance, counters):
     """The first contact in [t, t_end) by certified steps: (time, ṙ there), (t_end, inf)
     if none, (t, nan) at the evaluation limit.
 
-    The evaluation of :func:`_rod_sums` and the step of :func:`_safe_step` are written
-    out here for both rods: numba reference-counts the arrays passed to helpers, which
-    would cost more than the evaluation of a few hundred modes.
+    Each step is the longest over which r > 0 is certified by some split of the modes at
+    a block boundary k: the modes below it obey |V̈_<k| ≤ curv_<k, those above
+    |V_≥k| ≤ amp_≥k, so r(t + s) ≥ R + V_<k(t) − amp_≥k + (Ṙ + V̇_<k(t)) s − curv_<k s²/2
+    (module docstring).
     """
-    nb, bsz = c1r.shape
-    s_re, s_im = work.s_re, work.s_im
+    nb = c1r.shape[0]
     cum_v1, cum_dv1, cum_v2, cum_dv2 = work.cum_v1, work.cum_dv1, work.cum_v2, work.cum_dv2
     amp1, curv1, amp2, curv2 = work.amp1, work.curv1, work.amp2, work.curv2
     while True:
-        gap = sep0 + vel * (t - t0)
-        rate = vel
-        for rod in range(2):
-            if rod == 0:
-                c_re, c_im, cum_v, cum_dv = c1r, c1i, cum_v1, cum_dv1
-                omega1 = modes.fundamental_short
-            else:
-                c_re, c_im, cum_v, cum_dv = c2r, c2i, cum_v2, cum_dv2
-                omega1 = modes.fundamental_long
-            theta = omega1 * t
-            s_re[0] = math.cos(theta)
-            s_im[0] = math.sin(theta)
-            m = 1
-            while m < bsz:
-                wr = s_re[m - 1]
-                wi = s_im[m - 1]
-                for j in range(m):
-                    s_re[m + j] = s_re[j] * wr - s_im[j] * wi
-                    s_im[m + j] = s_re[j] * wi + s_im[j] * wr
-                m *= 2
-            step_r = s_re[bsz - 1]  # w^B
-            step_i = s_im[bsz - 1]
-            br = 1.0
-            bi = 0.0
-            v = 0.0
-            dv = 0.0
-            cum_v[0] = 0.0
-            cum_dv[0] = 0.0
-            for k in range(nb):
-                dr = 0.0
-                di = 0.0
-                er = 0.0
-                ei = 0.0
-                for j in range(bsz):
-                    a = c_re[k, j]
-                    b = c_im[k, j]
-                    pr = a * s_re[j] - b * s_im[j]
-                    pi = a * s_im[j] + b * s_re[j]
-                    dr += pr
-                    di += pi
-                    er += j * pr
-                    ei += j * pi
-                nu0 = k * bsz + 1.0
-                v += br * dr - bi * di
-                dv -= omega1 * (br * (nu0 * di + ei) + bi * (nu0 * dr + er))
-                cum_v[k + 1] = v
-                cum_dv[k + 1] = dv
-                br, bi = br * step_r - bi * step_i, br * step_i + bi * step_r
-            gap += v
-            rate += dv
+        gap, rate = _evaluate(t, sep0, vel, t0, c1r, c1i, c2r, c2i, modes, work)
         counters[0] += 1
         if gap <= tolerance and rate < 0.0:
             return t, rate
@@ -413,9 +343,8 @@ def _search(t, t_end, sep0, vel, t0, c1r, c1i, c2r, c2i, modes, work, tolerance,
             slope = vel + cum_dv1[k] + cum_dv2[k]
             curvature = curv1[k] + curv2[k]
             if curvature > 0.0:
-                step = (slope + math.sqrt(max(slope * slope + 2.0 * curvature * margin, 0.0))) / (
-                    curvature
-                )
+                root = math.sqrt(max(slope * slope + 2.0 * curvature * margin, 0.0))
+                step = (slope + root) / curvature
             elif slope >= 0.0:
                 step = np.inf
             else:
@@ -427,16 +356,6 @@ def _search(t, t_end, sep0, vel, t0, c1r, c1i, c2r, c2i, modes, work, tolerance,
         if best <= 0.0:  # a grazing touch, r = ṙ = 0 to rounding: move on by a hair
             best = 1e-15 * max(1.0, abs(t))
         t += best
-
-
-@numba.njit(cache=True, nogil=True)
-def _gap(t, sep0, vel, t0, c1r, c1i, c2r, c2i, modes, work):
-    """r(t) and ṙ(t)."""
-    v1, dv1 = _rod_sums(c1r, c1i, modes.fundamental_short, t, work.s_re, work.s_im,
-                        work.cum_v1, work.cum_dv1)  # fmt: skip
-    v2, dv2 = _rod_sums(c2r, c2i, modes.fundamental_long, t, work.s_re, work.s_im,
-                        work.cum_v2, work.cum_dv2)  # fmt: skip
-    return sep0 + vel * (t - t0) + v1 + v2, vel + dv1 + dv2
 
 
 @numba.njit(cache=True, nogil=True)
@@ -452,14 +371,14 @@ def _fixed_search(t, sep0, vel, t0, c1r, c1i, c2r, c2i, modes, work, tolerance, 
         separation = sep0 + vel * (t - t0)
         if vel > 0.0 and separation >= work.amp1[0] + work.amp2[0]:
             return t, np.inf  # separated forever
-        gap_b, _ = _gap(t + fixed_step, sep0, vel, t0, c1r, c1i, c2r, c2i, modes, work)
+        gap_b, _ = _evaluate(t + fixed_step, sep0, vel, t0, c1r, c1i, c2r, c2i, modes, work)
         counters[0] += 1
         if gap_b < 0.0:
             lo = t
             hi = t + fixed_step
             for _ in range(200):
                 mid = 0.5 * (lo + hi)
-                g_mid, _ = _gap(mid, sep0, vel, t0, c1r, c1i, c2r, c2i, modes, work)
+                g_mid, _ = _evaluate(mid, sep0, vel, t0, c1r, c1i, c2r, c2i, modes, work)
                 counters[0] += 1
                 if g_mid < 0.0:
                     hi = mid
@@ -467,7 +386,7 @@ def _fixed_search(t, sep0, vel, t0, c1r, c1i, c2r, c2i, modes, work, tolerance, 
                     lo = mid
                 if hi - lo <= 1e-15 * max(1.0, abs(hi)):
                     break
-            _, rate = _gap(lo, sep0, vel, t0, c1r, c1i, c2r, c2i, modes, work)
+            _, rate = _evaluate(lo, sep0, vel, t0, c1r, c1i, c2r, c2i, modes, work)
             counters[0] += 1
             return lo, rate
         if count_missed:  # what the fixed step did not see: a contact inside this step
