@@ -33,8 +33,8 @@ def main(argv=None):
     print(f"written {path}")
     ds = benchmark_simulate(pbeta=pbeta, log=lambda m: print(m, file=sys.stderr))
     path = write_dataset(ds, Path(args.out) / "simulate_throughput.nc", config=vars(args), seed=0)
-    print(ds.to_dataframe()[["collisions_per_second", "ratio_to_benchmark"]].to_string(
-        float_format=lambda x: f"{x:.3g}"))  # fmt: skip
+    table = ds[["collisions_per_second", "ratio_to_benchmark"]].to_dataframe()
+    print(table.to_string(float_format=lambda x: f"{x:.3g}"))
     print(f"written {path}")
 
 
