@@ -95,3 +95,11 @@ rod_modes:
     n_modes: 64
     samples: 200
     steps: [0.01, 0.03, 0.1, 0.3, 1.0, 3.0]
+
+spheres:
+  # Ch. 5: elastic spheres (restitution.spheres; docs/spheres.md).
+  sigma: 0.3333333333333333     # Poisson number (the thesis' 1/3)
+  modes:
+    omega_max: [15.0, 20.0, 25.0]   # mode sets Omega_omega_max, units c_t/R
+    radius_ratio: 2.0               # R2/R1 of the unequal pair (lowest mode's period)
+  fig_5_1: {n: 5, m: 2, l: 1, amplitude: 0.15}   # the mode shown, amplitude in units of R

@@ -57,3 +57,8 @@ rod_modes:
                reference_samples: 2000, reference_resolution: 400}
   benchmark: {gamma: "4/5", beta: 10.0, n_modes: [4, 16, 64], min_seconds: 0.2}
   fixed_step: {gamma: "4/5", beta: 10.0, n_modes: 16, samples: 20, steps: [0.1, 1.0]}
+
+spheres:
+  sigma: 0.3333333333333333
+  modes: {omega_max: [6.0, 10.0], radius_ratio: 2.0}
+  fig_5_1: {n: 5, m: 2, l: 1, amplitude: 0.15}

@@ -67,6 +67,12 @@ def check_config(config: Mapping[str, Any]) -> None:
             _fail("dsf.density_modes", f"must be <= n_particles/2 = {dsf['n_particles'] // 2}")
     if "rod_modes" in config:
         _check_rod_modes(config["rod_modes"])
+    if "spheres" in config:
+        fig = config["spheres"]["fig_5_1"]
+        if abs(fig["m"]) > fig["n"]:
+            _fail(
+                "spheres.fig_5_1.m", f"{fig['m']} must lie in [-n, n] = [{-fig['n']}, {fig['n']}]"
+            )
     if "gas" in config:
         _check_gas(config["gas"])
         ratios = [parse_gamma(g) for g in config.get("pbeta", {}).get("gammas", [])]

@@ -205,3 +205,10 @@ ROD_MODES_EXACT = [
     for g in ROD_MODES["conjecture"]["gammas"]
     for b in ROD_MODES["conjecture"]["betas"]
 ]
+
+
+# --------------------------------------------------------------------------------------
+# Ch. 5: spheres (rules in spheres.smk)
+# --------------------------------------------------------------------------------------
+
+SPHERES = config["spheres"]

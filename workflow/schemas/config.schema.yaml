@@ -7,7 +7,7 @@ description: >
   here together with its rules file.
 type: object
 additionalProperties: false
-required: [run_name, base_seed, pbeta, gas, dsf, rod_modes]
+required: [run_name, base_seed, pbeta, gas, dsf, rod_modes, spheres]
 properties:
   run_name:
     type: string
@@ -330,6 +330,45 @@ properties:
             minItems: 1
             items: {type: number, exclusiveMinimum: 0}
             description: Fixed steps in units of the period of the fastest mode.
+  spheres:
+    type: object
+    description: "Ch. 5: elastic spheres with Lamb's vibrational modes (restitution.spheres)."
+    additionalProperties: false
+    required: [sigma, modes, fig_5_1]
+    properties:
+      sigma:
+        type: number
+        exclusiveMinimum: -1
+        exclusiveMaximum: 0.5
+        description: Poisson number of both spheres.
+      modes:
+        type: object
+        description: The mode sets whose sizes the thesis gives, and the unequal pair.
+        additionalProperties: false
+        required: [omega_max, radius_ratio]
+        properties:
+          omega_max:
+            type: array
+            minItems: 1
+            items: {type: number, exclusiveMinimum: 0}
+            description: omega_max of the mode sets Omega_omega_max, in units of c_t/R.
+          radius_ratio:
+            type: number
+            minimum: 1
+            description: R2/R1 of the unequal pair, whose larger sphere's lowest period is reported.
+      fig_5_1:
+        type: object
+        description: The mode drawn on the surface in Fig. 5.1.
+        additionalProperties: false
+        required: [n, m, l, amplitude]
+        properties:
+          n: {type: integer, minimum: 0}
+          m: {type: integer}
+          l: {type: integer, minimum: 1}
+          amplitude:
+            type: number
+            exclusiveMinimum: 0
+            description: Mode amplitude drawn, in units of the radius (exaggerated).
 $defs:
   gas_run:
     type: object
