@@ -21,7 +21,13 @@ from typing import Any
 
 import numpy as np
 
-__all__ = ["job_seed_sequence", "rng_for", "seed_sequences_per_beta", "spawn_key_for"]
+__all__ = [
+    "chunk_seed_sequences",
+    "job_seed_sequence",
+    "rng_for",
+    "seed_sequences_per_beta",
+    "spawn_key_for",
+]
 
 # 64 bits per key part: collisions between distinct job names are out of reach
 # (~2^-32 for 2^16 jobs) and the spawn_key stays short in the provenance attrs.
@@ -128,3 +134,22 @@ def seed_sequences_per_beta(base_seed: int, betas, *key: Any) -> list[np.random.
     the streams of the others unchanged.
     """
     return [job_seed_sequence(base_seed, *key, repr(float(b))) for b in betas]
+
+
+def chunk_seed_sequences(seed, n_chunks: int) -> list[np.random.SeedSequence]:
+    """Independent SeedSequences for chunks 0 … n_chunks − 1 of one sampler call.
+
+    ``seed`` is a non-negative integer or a SeedSequence (which is not mutated). Chunk i
+    gets ``SeedSequence(root.entropy, spawn_key=(*root.spawn_key, i))``, so a sampler
+    that draws in fixed chunks gives the same first m samples for every n ≥ m.
+    """
+    if isinstance(seed, np.random.SeedSequence):
+        root = seed
+    elif isinstance(seed, Integral) and not isinstance(seed, bool) and seed >= 0:
+        root = np.random.SeedSequence(int(seed))
+    else:
+        raise ValueError(
+            f"seed must be a non-negative integer or numpy.random.SeedSequence (got {seed!r})"
+        )
+    return [np.random.SeedSequence(root.entropy, spawn_key=(*root.spawn_key, i))
+            for i in range(n_chunks)]  # fmt: skip

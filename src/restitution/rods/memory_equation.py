@@ -61,6 +61,7 @@ from concurrent.futures import ThreadPoolExecutor
 import numba
 import numpy as np
 
+from ..seeds import chunk_seed_sequences
 from . import refinement
 from .bridges import bridge_step_sd, free_approach, periodic_bridge
 from .grid import check_beta, coarse_grid, default_resolution, grid_spec
@@ -200,22 +201,6 @@ def _solve_batch(z_short, z_long, u, sd_short, sd_long, grid_step, period, n_win
 # --------------------------------------------------------------------------------------
 
 
-def _seed_children(seed, n_children):
-    """Independent SeedSequences for chunk 0 … n−1 (without mutating ``seed``)."""
-    if isinstance(seed, np.random.SeedSequence):
-        root = seed
-    elif isinstance(seed, numbers.Integral) and not isinstance(seed, bool) and seed >= 0:
-        root = np.random.SeedSequence(int(seed))
-    else:
-        raise ValueError(
-            f"seed must be a non-negative integer or numpy.random.SeedSequence (got {seed!r})"
-        )
-    return [
-        np.random.SeedSequence(root.entropy, spawn_key=(*root.spawn_key, i))
-        for i in range(n_children)
-    ]
-
-
 def _parse(gamma, beta, beta_long):
     """Parse the physical arguments once: (LengthRatio, β, β_long)."""
     beta = check_beta(beta)
@@ -340,12 +325,12 @@ def sample_exact(gamma, beta, n, *, seed, resolution=None, beta_long=None, threa
         raise ValueError(f"scheme must be one of {sorted(_SOLVERS)} (got {scheme!r})")
     if math.isinf(beta) and math.isinf(beta_long):
         # Cold baths: q ≡ 0 and the collision is deterministic, ε = γ (sec. 2.2.2).
-        _seed_children(seed, 1)  # validate the seed all the same
+        chunk_seed_sequences(seed, 1)  # validate the seed all the same
         return np.full(n, ratio.gamma)
     solver = _SOLVERS[scheme](*_grid(ratio, beta, beta_long, resolution))
     chunk = solver.chunk
     n_chunks = -(-n // chunk)
-    children = _seed_children(seed, n_chunks)
+    children = chunk_seed_sequences(seed, n_chunks)
     out = np.empty(n)
 
     def run(i):
@@ -439,7 +424,7 @@ def collision_trajectory(gamma, beta, *, seed, resolution=None, beta_long=None):
     grid, sd_short, sd_long = _grid(*_parse(gamma, beta, beta_long), resolution)
     ratio = grid.ratio
     chunk = _chunk_size(grid)
-    rng = np.random.Generator(np.random.PCG64(_seed_children(seed, 1)[0]))
+    rng = np.random.Generator(np.random.PCG64(chunk_seed_sequences(seed, 1)[0]))
     z_short, z_long, u = _draw_noise(rng, chunk, grid)
     n = grid.n_window
     q_short, q_long, free = np.empty(grid.n_short), np.empty(grid.n_long), np.empty(n)

@@ -74,6 +74,7 @@ import numba
 import numpy as np
 import xarray as xr
 
+from ..seeds import chunk_seed_sequences
 from .grid import check_beta
 from .ratios import parse_gamma
 
@@ -518,19 +519,6 @@ def _parse(gamma, n_modes, beta, search, fixed_step, tolerance):
     return modes, beta
 
 
-def _seeds(seed, n_chunks):
-    if isinstance(seed, np.random.SeedSequence):
-        root = seed
-    elif isinstance(seed, numbers.Integral) and not isinstance(seed, bool) and seed >= 0:
-        root = np.random.SeedSequence(int(seed))
-    else:
-        raise ValueError(
-            f"seed must be a non-negative integer or numpy.random.SeedSequence (got {seed!r})"
-        )
-    return [np.random.SeedSequence(root.entropy, spawn_key=(*root.spawn_key, i))
-            for i in range(n_chunks)]  # fmt: skip
-
-
 def collide_modes(gamma, n_modes, beta, n, *, seed, details=False, search="bounded",
                   fixed_step=None, count_missed=True, tolerance=CONTACT_TOLERANCE):  # fmt: skip
     """Coefficients of restitution of finite-mode rods colliding through a hard core.
@@ -578,7 +566,7 @@ def collide_modes(gamma, n_modes, beta, n, *, seed, details=False, search="bound
     if not isinstance(n, numbers.Integral) or isinstance(n, bool) or n < 1:
         raise ValueError(f"n must be an integer >= 1 (got {n!r})")
     n_chunks = -(-int(n) // _CHUNK)
-    seeds = _seeds(seed, n_chunks)
+    seeds = chunk_seed_sequences(seed, n_chunks)
     eps = np.empty(n)
     records = np.zeros((n, 5))
     energy_error = np.empty(n)
@@ -626,8 +614,8 @@ def collision_history(gamma, n_modes, beta, *, seed, index=0, max_contacts=100_0
     modes, beta = _parse(gamma, n_modes, beta, "bounded", None, CONTACT_TOLERANCE)
     if not 0 <= index < _CHUNK:
         raise ValueError(f"index must be in [0, {_CHUNK}) (got {index!r})")
-    a_short, a_long = thermal_modes(modes, beta, np.random.default_rng(_seeds(seed, 1)[0]),
-                                    _CHUNK)  # fmt: skip
+    rng = np.random.default_rng(chunk_seed_sequences(seed, 1)[0])
+    a_short, a_long = thermal_modes(modes, beta, rng, _CHUNK)
     c1 = _blocks(a_short[index] * modes.endpoint_short)
     c2 = _blocks(a_long[index] * modes.endpoint_long)
     start = float(np.abs(c1).sum() + np.abs(c2).sum())
