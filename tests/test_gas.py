@@ -6,6 +6,8 @@ from scipy import stats
 
 from restitution.gas import simulate
 from restitution.gas.benchmark import DEFAULT_PBETA
+from restitution.gas.ring import COLLAPSE, PRECISION_LIMIT, init_queue, run_events
+from restitution.gas.simulation import prepare_run
 
 PBETA = DEFAULT_PBETA  # the γ = 4/5 thesis-form fit of the default run
 
@@ -70,6 +72,23 @@ def test_constant_rule_collapses_stochastic_does_not():
     assert stochastic.time[-1] == 200.0
     # Same initial state: identical kinetic energy at t = 0.
     assert collapsed.kinetic_energy[0] == stochastic.kinetic_energy[0]
+
+
+def test_round_off_collapse_is_told_from_a_physical_one():
+    """The same constant-ε collapse, once at positions near 0 and once shifted by 10⁹
+    (float spacing 1.2e-7): the first is an inelastic collapse with no pair ever out of
+    order, the second ends as a precision limit, with thousands of approaching pairs
+    that round-off put out of order."""
+    codes, out_of_order = [], []
+    for shift in (0.0, 1e9):
+        run = prepare_run(500, rule="constant", seed=3)
+        run.ring.state[:, 0] += shift  # a translation: exact arithmetic would not notice
+        init_queue(run.ring, run.queue, 0.0)
+        codes.append(run_events(run.ring, run.queue, run.rule, run.rules, run.progress, 200.0))
+        out_of_order.append(int(run.progress.counters[3]))
+    assert codes == [COLLAPSE, PRECISION_LIMIT]
+    assert out_of_order[0] == 0
+    assert out_of_order[1] > 1000
 
 
 def test_elastic_equal_masses_exchange_velocities():

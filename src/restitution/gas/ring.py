@@ -41,6 +41,7 @@ from .rules import APPROXIMATE, CONSTANT, CollisionRules, approximate_rule, exac
 __all__ = [
     "COLLAPSE",
     "COLLISION_LIMIT",
+    "PRECISION_LIMIT",
     "RUNNING",
     "Progress",
     "Ring",
@@ -49,7 +50,7 @@ __all__ = [
     "run_events_scan",
 ]
 
-RUNNING, COLLAPSE, COLLISION_LIMIT = 0, 1, 2
+RUNNING, COLLAPSE, COLLISION_LIMIT, PRECISION_LIMIT = 0, 1, 2, 3
 
 
 # Columns of the state array: one row (one cache line) per particle.
@@ -76,7 +77,8 @@ class Progress(NamedTuple):
 
     #: [current time, time of the last collapse check].
     clock: np.ndarray
-    #: [collisions, table fallbacks, collisions at the last collapse check].
+    #: [collisions, table fallbacks, collisions at the last collapse check, approaching
+    #: pairs found out of order since then (round-off)].
     counters: np.ndarray
     #: Collisions per bin of log10 β (length 0: not recorded).
     beta_histogram: np.ndarray
@@ -90,27 +92,32 @@ class Progress(NamedTuple):
 
 @numba.njit(cache=True, nogil=True, inline="always")
 def _pair_time(i, n, length, state, now):
-    """Collision time of the pair (i, i+1 mod n) seen from time ``now``; inf if separating."""
+    """Collision time of the pair (i, i+1 mod n) seen from ``now`` (inf if separating),
+    and whether the pair, approaching, was found out of order.
+
+    Exact arithmetic never puts approaching particles out of order; rounding of
+    positions near a float spacing does. Such a gap counts as zero (the collision is
+    now), and the event loop counts these as a loss of precision.
+    """
     j = i + 1 if i + 1 < n else 0
     rel = state[i, V] - state[j, V]
     if rel <= 0.0:
-        return np.inf
+        return np.inf, False
     xi = state[i, X] + state[i, V] * (now - state[i, LAST])
     xj = state[j, X] + state[j, V] * (now - state[j, LAST])
     if j == 0:
         xj += length
     gap = xj - xi
-    # Rounding can leave two just-collided particles a hair apart in the wrong order.
     if gap < 0.0:
-        gap = 0.0
-    return now + gap / rel
+        return now, True
+    return now + gap / rel, False
 
 
 @numba.njit(cache=True, nogil=True)
 def _init_queue(state, length, now, times, tree, size):
     n = state.shape[0]
     for i in range(n):
-        times[size + i] = _pair_time(i, n, length, state, now)
+        times[size + i] = _pair_time(i, n, length, state, now)[0]
     tree_build(times, tree, size, n)
 
 
@@ -174,8 +181,9 @@ def _event_loop(ring, queue, rule, rules, progress, t_stop):
     """Process collisions up to time ``t_stop`` (tournament-tree algorithm).
 
     Every ``progress.collapse_window`` collisions the time advanced is compared
-    with the time: if it is below 1e-12 of it, the collision rate has diverged
-    (inelastic collapse, ch. 3.2.2). Returns the status.
+    with the time: if it is below 1e-12 of it, the collision rate has diverged: an
+    inelastic collapse (ch. 3.2.2), or PRECISION_LIMIT if round-off put approaching
+    pairs out of order in more than 1 % of those collisions. Returns the status.
     """
     state, masses, length = ring.state, ring.masses, ring.length
     n_modes, damping_rate = ring.n_modes, ring.damping_rate
@@ -200,9 +208,13 @@ def _event_loop(ring, queue, rule, rules, progress, t_stop):
         clock[0] = tc
         left = pair - 1 if pair > 0 else n - 1
         right = pair + 1 if pair + 1 < n else 0
-        times[size + pair] = _pair_time(pair, n, length, state, tc)
-        times[size + left] = _pair_time(left, n, length, state, tc)
-        times[size + right] = _pair_time(right, n, length, state, tc)
+        t_pair, lost_pair = _pair_time(pair, n, length, state, tc)
+        t_left, lost_left = _pair_time(left, n, length, state, tc)
+        t_right, lost_right = _pair_time(right, n, length, state, tc)
+        times[size + pair] = t_pair
+        times[size + left] = t_left
+        times[size + right] = t_right
+        counters[3] += lost_pair + lost_left + lost_right
         if 0 < pair < n - 1:
             tree_update_range(times, tree, size, left, right)
         else:  # the three leaves wrap around the ring: two runs
@@ -211,8 +223,13 @@ def _event_loop(ring, queue, rule, rules, progress, t_stop):
         counters[0] += 1
         if counters[0] - counters[2] >= collapse_window:
             if tc - clock[1] <= 1e-12 * max(1.0, tc):
+                # A diverging collision rate; from round-off if approaching pairs were
+                # found out of order in more than 1 % of the window's collisions.
+                if counters[3] > 0.01 * (counters[0] - counters[2]):
+                    return PRECISION_LIMIT
                 return COLLAPSE
             counters[2] = counters[0]
+            counters[3] = 0
             clock[1] = tc
 
 
@@ -260,7 +277,7 @@ def _scan(ring, rule, rules, progress, t_stop):
         now = clock[0]
         best, best_t = -1, np.inf
         for i in range(n):
-            t = _pair_time(i, n, length, state, now)
+            t = _pair_time(i, n, length, state, now)[0]
             if t < best_t:
                 best, best_t = i, t
         if best < 0 or best_t > t_stop:

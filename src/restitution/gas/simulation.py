@@ -29,7 +29,7 @@ from ..rods.grid import BASE_RESOLUTION
 from ..rods.ratios import parse_gamma
 from . import observables
 from .queue import EventQueue, tree_arrays
-from .ring import COLLAPSE, COLLISION_LIMIT, Progress, Ring, init_queue, run_events
+from .ring import COLLAPSE, COLLISION_LIMIT, PRECISION_LIMIT, Progress, Ring, init_queue, run_events
 from .rules import RULES, CollisionRules, collision_rules
 
 __all__ = ["DEFAULT_N_MODES", "GasRun", "accumulate_density_modes", "prepare_run", "simulate"]
@@ -167,7 +167,7 @@ def prepare_run(n_particles, *, rule, seed, gamma="4/5", n_modes=DEFAULT_N_MODES
     queue = tree_arrays(n)
     init_queue(ring, queue, 0.0)
     lo, hi, nb = _BETA_HIST
-    progress = Progress(np.zeros(2), np.zeros(3, dtype=np.int64), np.zeros(nb, dtype=np.int64),
+    progress = Progress(np.zeros(2), np.zeros(4, dtype=np.int64), np.zeros(nb, dtype=np.int64),
                         lo, nb / (hi - lo), max(100_000, 20 * n), int(max_collisions))  # fmt: skip
     settings = {
         "rule": rule,
@@ -255,9 +255,10 @@ def _drive(run, schedule, log_every_s):
     reached = -1.0  # the last time the run got to
     for t_out in all_times:
         code = run_events(ring, run.queue, run.rule, run.rules, progress, float(t_out))
-        if code == COLLAPSE:
-            status, collapse_time = "inelastic_collapse", float(clock[0])
-            log.info("inelastic collapse at t = %.6g after %d collisions", clock[0], counters[0])
+        if code in (COLLAPSE, PRECISION_LIMIT):
+            status = "inelastic_collapse" if code == COLLAPSE else "precision_limit"
+            collapse_time = float(clock[0])
+            log.info("%s at t = %.6g after %d collisions", status, clock[0], counters[0])
             break
         if code == COLLISION_LIMIT:
             status = "collision_limit"
@@ -450,9 +451,11 @@ def simulate(n_particles, *, rule, t_max, seed, gamma="4/5", n_modes=DEFAULT_N_M
         Time series ``kinetic_energy``, ``bath_temperature_mean``,
         ``total_energy``, ``momentum``, ``collisions``, ``density(time, x)``, ``clusters``;
         snapshots ``position``, ``velocity``, ``bath_temperature`` and their
-        observables; attributes ``status`` ("completed", "inelastic_collapse"
-        or "collision_limit"), ``n_collisions``, ``energy_drift``,
-        ``wall_time_s``, ``collapse_time``.
+        observables; attributes ``status``, ``n_collisions``, ``energy_drift``,
+        ``wall_time_s``, ``collapse_time``. ``status`` is "completed",
+        "collision_limit", "inelastic_collapse" (the collision rate diverged), or
+        "precision_limit" (it diverged because round-off put approaching particles out
+        of order: gaps at the floating-point spacing, not a physical collapse).
     """
     schedule = _schedule(t_max, snapshot_times, n_log_times, n_linear_times, density_modes,
                          sample_interval)  # fmt: skip
