@@ -1,0 +1,550 @@
+"""Two elastic spheres colliding as a sequence of δ-collisions (thesis ch. 4.4–4.5, 5.2).
+
+Between δ-collisions the motion is exact, not integrated: each centre of mass moves on
+a straight line, each sphere rotates rigidly at its constant angular velocity (the
+zeroth order (4.32) in the angular momentum that the thesis simulated, ch. 5.2: the
+tensor of inertia is the undeformed sphere's, 2MR²/5, and the modes do not feel the
+rotation), and each vibrational mode is a free harmonic oscillator,
+q(t) = q₀ cos ωt + p₀/(Mω) sin ωt, with the normalisation of :mod:`.lamb_modes` (u
+dimensionless, q a length, ∫ρ u·u dV = M).
+
+A δ-collision at the contact point P with the common normal n (from sphere 1 to 2)
+changes the relative velocity Ṙ = V₂ − V₁ by C n (4.20), the spin of sphere i by
+(−1)^i X_i × μ C n (4.21), X_i = P − C_i, and each mode's momentum by
+(−1)^i μ C n·T_i u_iν(X'_i) (4.33), with
+
+    C = −2 n·u / (1 + μ Σ_i (X_i × n)·I_i⁻¹(X_i × n) + μ D),
+    D = Σ_i Σ_ν (n·T_i u_iν(X'_i))²/M_i                                  (4.37),
+
+u the relative velocity of the two material points at P before the contact (centres,
+rotation and vibration, the numerator of (4.38)). This reverses n·u and conserves the
+energy exactly, linear and angular momentum too.
+
+Contact search: :mod:`.contact` gives the signed gap G(t) (G < 0: overlap) with its
+minimiser; the search steps in time by bounds on how fast G can fall (see
+:func:`collide`), and declares a contact when 0 ≤ G ≤ ``tolerance`` while the surfaces
+approach. The collision is over when the centres recede and their distance exceeds
+R₁ + R₂ plus the largest displacement the modes can reach (their amplitudes do not
+change between δ-collisions), so that no point can touch again.
+
+Units: any consistent set. The thesis' units (5.4)–(5.6) are L = 2R₁R₂/(R₁ + R₂),
+c = 2c_t1 c_t2/(c_t1 + c_t2) and M = 2μ; :func:`thesis_units` converts. Two identical
+spheres with radii, masses and c_t of 1 are already in them.
+
+References
+----------
+.. [1] T. Aspelmeier, *Microscopic models of energy dissipation by internal degrees
+   of freedom in particle collisions*, Dissertation, Georg-August-Universität
+   Göttingen (2000).
+"""
+
+from __future__ import annotations
+
+import math
+import time
+
+import numba
+import numpy as np
+import xarray as xr
+
+from . import contact
+from .surface import harmonics, mode_set
+
+__all__ = ["collide", "thesis_units"]
+
+SEARCHES = ("bounded", "fixed")
+
+
+def thesis_units(radii, masses, c_t):
+    """Radii, masses and c_t in the units (5.4)–(5.6) of the thesis.
+
+    Returns three tuples: R_i/L, M_i/M, c_ti/c with L = 2R₁R₂/(R₁ + R₂),
+    M = 2M₁M₂/(M₁ + M₂), c = 2c_t1 c_t2/(c_t1 + c_t2). For R₂ = 2R₁ of one material:
+    radii (0.75, 1.5), masses (0.5625, 4.5).
+    """
+    (r1, r2), (m1, m2), (c1, c2) = radii, masses, c_t
+    length, mass, speed = 2 * r1 * r2 / (r1 + r2), 2 * m1 * m2 / (m1 + m2), 2 * c1 * c2 / (c1 + c2)
+    return (r1 / length, r2 / length), (m1 / mass, m2 / mass), (c1 / speed, c2 / speed)
+
+
+@numba.njit(cache=True, nogil=True)
+def _contract(harmonic, radial, tangential, q, s_coef, t_coef):
+    """S and T coefficients per harmonic: Σ over the overtones l of q U(1), q V(1)."""
+    s_coef[:] = 0.0
+    t_coef[:] = 0.0
+    for i in range(q.shape[0]):
+        s_coef[harmonic[i]] += q[i] * radial[i]
+        t_coef[harmonic[i]] += q[i] * tangential[i]
+
+
+def _rotation(w, dt):
+    """exp(dt w·J): the rotation by the angle |w| dt about w (4.40)."""
+    angle = float(np.linalg.norm(w)) * dt
+    if angle == 0.0:
+        return np.eye(3)
+    k = w / np.linalg.norm(w)
+    kx = np.array([[0.0, -k[2], k[1]], [k[2], 0.0, -k[0]], [-k[1], k[0], 0.0]])
+    return np.eye(3) + math.sin(angle) * kx + (1.0 - math.cos(angle)) * (kx @ kx)
+
+
+class _Sphere:
+    """One sphere's free motion, its modes and the bounds on how fast its surface moves."""
+
+    def __init__(self, modes, mass, c_t, side):
+        self.modes, self.mass, self.radius = modes, float(mass), float(modes.radius)
+        self.inertia = 0.4 * self.mass * self.radius**2
+        self.omega = modes.omega * c_t
+        self.harmonic = modes.harmonic.astype(np.int64)
+        self.radial = modes.surface_radial * 1.0
+        self.tangential = modes.surface_tangential * 1.0
+        # Largest |Σ_m q_m u_m| over the surface per unit |q|₂ of a degenerate (n, l) group:
+        # Σ_m |u_m|² = (2n+1)/(4π) (U² + n(n+1) V²) by the addition theorem.
+        n = modes.n.astype(float)
+        self.group_bound = np.sqrt((2 * n + 1) / (4 * np.pi)
+                                   * (self.radial**2 + n * (n + 1) * self.tangential**2))  # fmt: skip
+        keys = np.stack([modes.n, modes.l], axis=1)
+        _, self.group = np.unique(keys, axis=0, return_inverse=True)
+        self.group = self.group.ravel()
+        self.n_groups = int(self.group.max()) + 1 if len(modes) else 0
+        self.surface = contact.surface_bundle(max(modes.n_max, 1), self.radius, side)
+        self.t_ref = 0.0
+        self.q = np.zeros(len(modes))
+        self.p = np.zeros(len(modes))
+        self.centre = np.zeros(3)
+        self.velocity = np.zeros(3)
+        self.frame = np.eye(3)
+        self.spin = np.zeros(3)  # angular velocity
+
+    # -- free motion -----------------------------------------------------------------
+    def modes_at(self, t):
+        dt = t - self.t_ref
+        c, s = np.cos(self.omega * dt), np.sin(self.omega * dt)
+        w = np.where(self.omega > 0, self.omega, 1.0)
+        q = self.q * c + self.p / (self.mass * w) * s
+        qdot = -self.q * w * s + self.p / self.mass * c
+        return q, qdot
+
+    def centre_at(self, t):
+        return self.centre + self.velocity * (t - self.t_ref)
+
+    def frame_at(self, t):
+        return _rotation(self.spin, t - self.t_ref) @ self.frame
+
+    def advance(self, t):
+        """Move the reference time to ``t`` (no change of the motion)."""
+        q, qdot = self.modes_at(t)
+        self.centre = self.centre_at(t)
+        self.frame = self.frame_at(t)
+        self.q, self.p = q, qdot * self.mass
+        self.t_ref = t
+
+    # -- bounds ------------------------------------------------------------------------
+    def amplitudes(self):
+        """|c|₂ of each degenerate (n, l) group, c = q + i p/(Mω): the bound on |q(t)|₂."""
+        w = np.where(self.omega > 0, self.omega, 1.0)
+        c2 = self.q**2 + (self.p / (self.mass * w)) ** 2
+        return np.sqrt(np.bincount(self.group, weights=c2, minlength=self.n_groups))
+
+    def bounds(self):
+        """Largest displacement, its speed and acceleration anywhere on the surface.
+
+        Sums over the groups of |c|₂ ω^k times the group bound: every mode at its largest
+        value in phase, so they hold at all times until the next δ-collision.
+        """
+        if not len(self.modes):
+            return 0.0, 0.0, 0.0
+        c = self.amplitudes()
+        g = np.bincount(self.group, weights=self.group_bound, minlength=self.n_groups)
+        count = np.bincount(self.group, minlength=self.n_groups)
+        g = g / np.maximum(count, 1)
+        w = np.bincount(self.group, weights=self.omega, minlength=self.n_groups) / np.maximum(count, 1)
+        return float(np.sum(c * g)), float(np.sum(c * g * w)), float(np.sum(c * g * w * w))
+
+    # -- energies ----------------------------------------------------------------------
+    def energies(self):
+        """Translational, rotational, vibrational kinetic and potential energy."""
+        q, qdot = self.q, self.p / self.mass
+        return (0.5 * self.mass * float(self.velocity @ self.velocity),
+                0.5 * self.inertia * float(self.spin @ self.spin),
+                0.5 * self.mass * float(qdot @ qdot),
+                0.5 * self.mass * float(np.sum((self.omega * q) ** 2)))  # fmt: skip
+
+    def mode_directions(self, theta, phi):
+        """Every mode's displacement at body angles (θ, φ), world frame, shape (modes, 3)."""
+        if not len(self.modes):
+            return np.zeros((0, 3))
+        return self.modes.displacement(np.array([theta]), np.array([phi]))[0] @ self.frame.T
+
+
+class _Pair:
+    """The two spheres and the gap kernels' view of them at a time."""
+
+    def __init__(self, first, second):
+        self.spheres = (first, second)
+        self.inverse_curvature = first.radius * second.radius / (first.radius + second.radius)
+        self.work = np.empty((3, 3))
+        self.evaluations = 0
+
+    def set_time(self, t):
+        """Update both surface bundles to time ``t``; returns the contact frame (ê, e₁, e₂)."""
+        c1, c2 = (s.centre_at(t) for s in self.spheres)
+        e = c2 - c1
+        e /= np.linalg.norm(e)
+        # transverse axes: e₂ along the world z (the rotation axis of the oblique scenes)
+        helper = np.array([0.0, 0.0, 1.0]) if abs(e[2]) < 0.9 else np.array([1.0, 0.0, 0.0])
+        e1 = np.cross(helper, e)
+        e1 /= np.linalg.norm(e1)
+        e2 = np.cross(e, e1)
+        world = np.stack([e, e1, e2])
+        for sphere, centre in zip(self.spheres, (c1, c2), strict=True):
+            frame = sphere.frame_at(t)
+            surf = sphere.surface
+            surf.axes[:] = world @ frame  # rows: ê, e₁, e₂ in body coordinates
+            surf.offset[:] = world @ (centre - c1)
+            q, _ = sphere.modes_at(t)
+            if len(sphere.modes):
+                _contract(sphere.harmonic, sphere.radial, sphere.tangential, q, surf.s_coef,
+                          surf.t_coef)  # fmt: skip
+        return world, c1, c2
+
+    def gap(self, t, starts):
+        """G(t), its minimiser ξ and the frame; ``starts`` are ξ rows to descend from."""
+        world, c1, c2 = self.set_time(t)
+        s1, s2 = (s.surface for s in self.spheres)
+        g, x1, x2, n_eval = contact.minimise_gap(s1, s2, starts, self.inverse_curvature)
+        self.evaluations += n_eval
+        return g, np.array([x1, x2]), world, c1, c2
+
+
+def _check_pair(name, value, positive=True):
+    pair = tuple(float(x) for x in value)
+    if len(pair) != 2 or not all(math.isfinite(x) and (x > 0 or not positive) for x in pair):
+        raise ValueError(f"{name} must be two finite positive numbers (got {value!r})")
+    return pair
+
+
+def collide(v, *, b=0.0, radii=(1.0, 1.0), masses=(1.0, 1.0), c_t=(1.0, 1.0),
+            sigma=(1 / 3, 1 / 3), omega_max=15.0, n_max=None, noise=1e-7, seed=0,
+            search="bounded", fixed_step=0.1, tolerance=1e-11, start_gap=1e-3,
+            max_steps=10**6):  # fmt: skip
+    """Simulate one collision of two elastic spheres as δ-collisions (thesis ch. 5.2).
+
+    Parameters
+    ----------
+    v : float
+        Approach speed |V₂ − V₁| (> 0).
+    b : float
+        Impact parameter, 0 ≤ b < R₁ + R₂ (Fig. 5.2).
+    radii, masses, c_t, sigma : pair of float
+        Each sphere's radius, mass, transversal sound speed and Poisson number.
+    omega_max, n_max : float, int or None
+        The mode set Ω_ωmax (Ω_ωmax,nmax) of each sphere (5.3), ω in the units of c_t
+        over those of the radii; ``omega_max=0`` gives rigid spheres.
+    noise : float
+        RMS of every mode's initial coordinate (a length; the momentum's RMS is Mω
+        times it): the tiny random excitation that breaks the symmetry (ch. 5.2 step 1).
+    seed : int or numpy.random.SeedSequence
+        Seed of that excitation.
+    search : {"bounded", "fixed"}
+        "bounded" steps as far as the bounds on the motion allow (below); "fixed" steps by
+        ``fixed_step`` times the fastest mode's period and bisects on an overlap, as the
+        thesis did (1/10 of the period, ch. 5.2), and can miss contacts.
+    tolerance : float
+        A contact is declared when 0 ≤ G ≤ ``tolerance`` (a length).
+    start_gap : float
+        Gap between the undeformed surfaces at t = 0.
+
+    Returns
+    -------
+    xarray.Dataset
+        One row per δ-collision (dimension ``contact``): time, centre distance, relative
+        velocity along the initial line of centres, C, D, the contact point and normal,
+        and the energies after it; attributes ``epsilon`` (ratio of the normal relative
+        velocities after and before), ``energy_ratio`` (translational), ``duration``
+        (first to last δ-collision), ``n_contacts``, ``n_steps``, ``n_gap_evaluations``,
+        ``energy_error`` (relative), ``overshoots`` (steps that landed in an overlap,
+        then bisected back), ``wall_time_s``.
+
+    Notes
+    -----
+    The bounded search. Let Λ bound the relative speed of any two surface points
+    (centres, rotation, and the modes' speeds summed at their amplitudes: the amplitudes
+    |c| of the free oscillators are constant between δ-collisions, so these bounds hold
+    until the next one) and A their relative acceleration. The gap can then fall no
+    faster than G(t + s) ≥ G(t) − Λ s, and near the minimiser G(t + s) ≥ G + Ġ s − A s²/2,
+    Ġ the exact rate at the minimiser. The step is the larger of the two, so that near a
+    contact the gap converges quadratically to zero from above. The second bound assumes
+    the minimiser moves smoothly; a step that nevertheless lands in an overlap is
+    bisected back to the first zero and counted in ``overshoots``.
+    """
+    t_start = time.perf_counter()
+    v = float(v)
+    if not (math.isfinite(v) and v > 0):
+        raise ValueError(f"v must be a finite positive speed (got {v!r})")
+    radii = _check_pair("radii", radii)
+    masses = _check_pair("masses", masses)
+    c_t = _check_pair("c_t", c_t)
+    sigma = tuple(float(x) for x in sigma)
+    if not 0 <= b < radii[0] + radii[1]:
+        raise ValueError(f"b must be in [0, R1 + R2) = [0, {radii[0] + radii[1]:g}) (got {b!r})")
+    if search not in SEARCHES:
+        raise ValueError(f"search must be one of {SEARCHES} (got {search!r})")
+    if not tolerance > 0:
+        raise ValueError(f"tolerance must be > 0 (got {tolerance!r})")
+    rng = np.random.default_rng(seed)
+    spheres = []
+    for i in range(2):
+        if omega_max > 0:
+            modes = mode_set(omega_max / c_t[i], n_max=n_max, sigma=sigma[i], radius=radii[i])
+        else:
+            modes = mode_set(1e-9, sigma=sigma[i], radius=radii[i])  # no modes
+        sphere = _Sphere(modes, masses[i], c_t[i], +1.0 if i == 0 else -1.0)
+        w = np.where(sphere.omega > 0, sphere.omega, 1.0)
+        sphere.q = noise * rng.standard_normal(len(modes))
+        sphere.p = noise * sphere.mass * w * rng.standard_normal(len(modes))
+        # body z axis along the world z: the contact stays on the equator, away from
+        # the poles where the harmonics' derivatives are singular
+        spheres.append(sphere)
+    first, second = spheres
+    total_mass = masses[0] + masses[1]
+    mu = masses[0] * masses[1] / total_mass
+    reach = radii[0] + radii[1] + start_gap
+    second.centre = np.array([math.sqrt(reach**2 - b**2), b, 0.0])
+    first.velocity = np.array([masses[1] / total_mass * v, 0.0, 0.0])
+    second.velocity = np.array([-masses[0] / total_mass * v, 0.0, 0.0])
+    pair = _Pair(first, second)
+    omega_top = max((float(s.omega.max()) for s in spheres if len(s.modes)), default=0.0)
+    fixed_dt = fixed_step * 2 * math.pi / omega_top if omega_top > 0 else 0.05 * start_gap / v
+
+    def total_energy():
+        return sum(sum(s.energies()) for s in spheres)
+
+    e0 = total_energy()
+    rdot0 = second.velocity - first.velocity
+    normal0 = None
+    rows = []
+    t, steps, overshoots = 0.0, 0, 0
+    xi = np.zeros(2)
+    while steps < max_steps:
+        steps += 1
+        g, xi, world, c1, c2 = _gap_search(pair, t, xi, spheres)
+        if not math.isfinite(g):
+            raise RuntimeError(f"gap evaluation failed at t = {t:.6g}")
+        if g < -tolerance:  # landed in an overlap: back to the first zero
+            overshoots += 1
+            t, g, xi, world = _bisect_back(pair, spheres, t_prev, t, xi, tolerance)
+        rate = _gap_rate(pair, spheres, t, xi, world)
+        if g <= tolerance and rate < 0:
+            row = _delta_collision(spheres, pair, t, xi, world, mu)
+            if normal0 is None:
+                normal0 = world[0].copy()
+            rows.append(row)
+            continue
+        # the end: receding, and farther apart than the modes can reach
+        sep = c2 - c1
+        amp = sum(s.bounds()[0] for s in spheres)
+        if (second.velocity - first.velocity) @ sep > 0 and (
+            np.linalg.norm(sep) - radii[0] - radii[1] > 2 * amp + tolerance
+        ):
+            break
+        t_prev = t
+        if search == "fixed":
+            t = t + fixed_dt
+            continue
+        t = t + _bounded_step(spheres, g, rate)
+    else:
+        raise RuntimeError(f"no end of the collision within max_steps = {max_steps}")
+
+    rdot = second.velocity - first.velocity
+    n0 = normal0 if normal0 is not None else rdot0 / np.linalg.norm(rdot0)
+    epsilon = -float(rdot @ n0) / float(rdot0 @ n0)
+    e1 = total_energy()
+    return _dataset(rows, dict(
+        epsilon=epsilon,
+        energy_ratio=float(rdot @ rdot) / float(rdot0 @ rdot0),
+        duration=(rows[-1]["time"] - rows[0]["time"]) if rows else 0.0,
+        n_contacts=len(rows), n_steps=steps, n_gap_evaluations=pair.evaluations,
+        energy_error=(e1 - e0) / e0, overshoots=overshoots,
+        n_modes=[len(s.modes) for s in spheres], v=v, b=float(b), radii=list(radii),
+        masses=list(masses), c_t=list(c_t), sigma=list(sigma), omega_max=float(omega_max),
+        n_max=-1 if n_max is None else int(n_max), noise=float(noise), search=search,
+        fixed_step=float(fixed_step), tolerance=float(tolerance),
+        wall_time_s=time.perf_counter() - t_start,
+    ))  # fmt: skip
+
+
+def _gap_search(pair, t, xi, spheres):
+    """G(t) from the previous minimiser and the best point of a grid over the contact cap."""
+    world, c1, c2 = pair.set_time(t)
+    s1, s2 = (s.surface for s in spheres)
+    undeformed = float(np.linalg.norm(c2 - c1)) - spheres[0].radius - spheres[1].radius
+    amp = sum(s.bounds()[0] for s in spheres)
+    g0 = contact.gap_grid(s1, s2, xi[None, :])[0]
+    cap = contact.contact_cap(g0, undeformed, amp, (spheres[0].radius, spheres[1].radius))
+    grid = _CAP_GRID * cap
+    values = contact.gap_grid(s1, s2, grid)
+    starts = np.stack([xi, grid[int(np.nanargmin(values))]])
+    g, x1, x2, n_eval = contact.minimise_gap(s1, s2, starts, pair.inverse_curvature)
+    pair.evaluations += n_eval + 1 + len(grid)
+    return g, np.array([x1, x2]), world, c1, c2
+
+
+def _hex_grid(rings):
+    pts = [(0.0, 0.0)]
+    for r in range(1, rings + 1):
+        for k in range(6 * r):
+            a = 2 * math.pi * k / (6 * r)
+            pts.append((r / rings * math.cos(a), r / rings * math.sin(a)))
+    return np.array(pts)
+
+
+_CAP_GRID = _hex_grid(2)
+
+
+def _material_velocity(sphere, t, theta, phi, point):
+    """World velocity of the material point of ``sphere`` at body angles (θ, φ)."""
+    _, qdot = sphere.modes_at(t)
+    surf = sphere.surface
+    sdot, tdot = np.zeros_like(surf.s_coef), np.zeros_like(surf.t_coef)
+    if len(sphere.modes):
+        _contract(sphere.harmonic, sphere.radial, sphere.tangential, qdot, sdot, tdot)
+    vib = contact.body_velocity(surf, sdot, tdot, theta, phi)
+    centre = sphere.centre_at(t)
+    return sphere.velocity + np.cross(sphere.spin, point - centre) + sphere.frame_at(t) @ vib
+
+
+def _surface_point(sphere, t, theta, phi):
+    """World position, and the two tangents, of the material point at (θ, φ)."""
+    out = np.empty((3, 3))
+    contact.body_point(sphere.surface, theta, phi, out)
+    frame = sphere.frame_at(t)
+    return sphere.centre_at(t) + frame @ out[0], frame @ out[1], frame @ out[2]
+
+
+def _gap_rate(pair, spheres, t, xi, world):
+    """dG/dt at the minimiser: the rate of h₂ − h₁ at fixed ξ (the envelope theorem)."""
+    work = np.empty((3, 3))
+    rates = []
+    for sphere in spheres:
+        h, d1, d2 = contact.height(sphere.surface, xi[0], xi[1], work)
+        theta, phi = sphere.surface.angles
+        point, _, _ = _surface_point(sphere, t, theta, phi)
+        vel = _material_velocity(sphere, t, theta, phi, point)
+        rates.append(world[0] @ vel - d1 * (world[1] @ vel) - d2 * (world[2] @ vel))
+    return rates[1] - rates[0]
+
+
+def _bounded_step(spheres, g, rate):
+    """The larger of the first- and second-order steps the bounds allow (see collide)."""
+    speed = accel = 0.0
+    for s in spheres:
+        amp, vib, acc = s.bounds()
+        w = float(np.linalg.norm(s.spin))
+        reach = s.radius + amp
+        speed += w * reach + vib
+        accel += w * w * reach + 2 * w * vib + acc
+    rdot = spheres[1].velocity - spheres[0].velocity
+    speed += float(np.linalg.norm(rdot))
+    first = g / speed if speed > 0 else math.inf
+    if accel > 0:
+        second = (rate + math.sqrt(max(rate * rate + 2 * accel * max(g, 0.0), 0.0))) / accel
+    else:
+        second = g / -rate if rate < 0 else math.inf
+    step = max(first, second)
+    if not math.isfinite(step):
+        # rigid spheres receding: jump to the end
+        step = 1.0
+    return max(step, 1e-15)
+
+
+def _bisect_back(pair, spheres, t_lo, t_hi, xi, tolerance):
+    """First time in (t_lo, t_hi] with 0 ≤ G ≤ tolerance, by bisection on the sign of G."""
+    for _ in range(200):
+        t_mid = 0.5 * (t_lo + t_hi)
+        g, xi_mid, world, _, _ = _gap_search(pair, t_mid, xi, spheres)
+        if g < 0:
+            t_hi = t_mid
+        else:
+            t_lo, xi = t_mid, xi_mid
+            if g <= tolerance:
+                return t_mid, g, xi_mid, world
+    g, xi, world, _, _ = _gap_search(pair, t_lo, xi, spheres)
+    return t_lo, g, xi, world
+
+
+def _delta_collision(spheres, pair, t, xi, world, mu):
+    """Apply one δ-collision at time ``t`` at the minimiser ξ (4.20), (4.21), (4.33), (4.38)."""
+    pair.set_time(t)
+    work = np.empty((3, 3))
+    points, normals, dirs = [], [], []
+    for sphere in spheres:
+        contact.height(sphere.surface, xi[0], xi[1], work)
+        sphere.advance(t)
+        theta, phi = sphere.surface.angles
+        point, d_theta, d_phi = _surface_point(sphere, t, theta, phi)
+        nrm = np.cross(d_theta, d_phi)
+        nrm /= np.linalg.norm(nrm)
+        if nrm @ world[0] < 0:
+            nrm = -nrm
+        points.append(point)
+        normals.append(nrm)
+        dirs.append((theta, phi))
+    p_contact = 0.5 * (points[0] + points[1])
+    n = normals[0] + normals[1]  # equal at the minimiser; average the rounding
+    n /= np.linalg.norm(n)
+    u = np.zeros(3)
+    rot = 1.0
+    d_term = 0.0
+    coupling = []
+    for i, sphere in enumerate(spheres):
+        sign = -1.0 if i == 0 else 1.0
+        theta, phi = dirs[i]
+        arm = p_contact - sphere.centre
+        vel = sphere.velocity + np.cross(sphere.spin, arm)
+        w = sphere.mode_directions(theta, phi) @ n  # n·T u_ν(X')
+        vel = vel + n * float(w @ sphere.p) / sphere.mass  # only n·u enters C
+        u += sign * vel
+        axn = np.cross(arm, n)
+        rot += mu * float(axn @ axn) / sphere.inertia
+        d_term += float(w @ w) / sphere.mass
+        coupling.append((w, arm))
+    c = -2.0 * float(n @ u) / (rot + mu * d_term)  # (4.38)
+    impulse = mu * c  # momentum given to sphere 2 along n
+    for i, sphere in enumerate(spheres):
+        sign = -1.0 if i == 0 else 1.0
+        w, arm = coupling[i]
+        sphere.velocity = sphere.velocity + sign * impulse * n / sphere.mass
+        sphere.spin = sphere.spin + sign * np.cross(arm, impulse * n) / sphere.inertia  # (4.21)
+        sphere.p = sphere.p + sign * impulse * w  # (4.33)
+    energies = [s.energies() for s in spheres]
+    return dict(
+        time=t, distance=float(np.linalg.norm(spheres[1].centre - spheres[0].centre)),
+        velocity=float((spheres[1].velocity - spheres[0].velocity) @ world[0]),
+        c=c, d=d_term, point=p_contact, normal=n, gap=float(points[1] @ n - points[0] @ n),
+        energies=np.array(energies),
+    )  # fmt: skip
+
+
+def _dataset(rows, attrs):
+    k = len(rows)
+    energies = np.array([r["energies"] for r in rows]).reshape(k, 2, 4)
+    ds = xr.Dataset(
+        {
+            "time": ("contact", np.array([r["time"] for r in rows]), {"long_name": "time of the δ-collision"}),
+            "distance": ("contact", np.array([r["distance"] for r in rows]), {"long_name": "centre distance |R|"}),
+            "velocity": ("contact", np.array([r["velocity"] for r in rows]),
+                         {"long_name": "relative velocity along the line of centres after the δ-collision"}),
+            "c": ("contact", np.array([r["c"] for r in rows]), {"long_name": "C of (4.38)"}),
+            "d": ("contact", np.array([r["d"] for r in rows]), {"long_name": "D of (4.37) times masses"}),
+            "point": (("contact", "xyz"), np.array([r["point"] for r in rows]).reshape(k, 3),
+                      {"long_name": "contact point"}),
+            "normal": (("contact", "xyz"), np.array([r["normal"] for r in rows]).reshape(k, 3),
+                       {"long_name": "contact normal, from sphere 1 to 2"}),
+            "energy": (("contact", "sphere", "part"), energies,
+                       {"long_name": "energies after the δ-collision"}),
+        },
+        coords={"sphere": [1, 2], "part": ["translation", "rotation", "vibration_kinetic",
+                                           "vibration_potential"], "xyz": ["x", "y", "z"]},
+        attrs=attrs,
+    )  # fmt: skip
+    return ds
