@@ -48,7 +48,7 @@ import numpy as np
 import xarray as xr
 
 from . import contact
-from .surface import harmonics, mode_set
+from .surface import mode_set
 
 __all__ = ["collide", "thesis_units"]
 
@@ -100,8 +100,8 @@ class _Sphere:
         # Largest |Σ_m q_m u_m| over the surface per unit |q|₂ of a degenerate (n, l) group:
         # Σ_m |u_m|² = (2n+1)/(4π) (U² + n(n+1) V²) by the addition theorem.
         n = modes.n.astype(float)
-        self.group_bound = np.sqrt((2 * n + 1) / (4 * np.pi)
-                                   * (self.radial**2 + n * (n + 1) * self.tangential**2))  # fmt: skip
+        squares = self.radial**2 + n * (n + 1) * self.tangential**2
+        self.group_bound = np.sqrt((2 * n + 1) / (4 * np.pi) * squares)
         keys = np.stack([modes.n, modes.l], axis=1)
         _, self.group = np.unique(keys, axis=0, return_inverse=True)
         self.group = self.group.ravel()
@@ -157,7 +157,9 @@ class _Sphere:
         g = np.bincount(self.group, weights=self.group_bound, minlength=self.n_groups)
         count = np.bincount(self.group, minlength=self.n_groups)
         g = g / np.maximum(count, 1)
-        w = np.bincount(self.group, weights=self.omega, minlength=self.n_groups) / np.maximum(count, 1)
+        w = np.bincount(self.group, weights=self.omega, minlength=self.n_groups) / np.maximum(
+            count, 1
+        )
         return float(np.sum(c * g)), float(np.sum(c * g * w)), float(np.sum(c * g * w * w))
 
     # -- energies ----------------------------------------------------------------------
@@ -320,21 +322,21 @@ def collide(v, *, b=0.0, radii=(1.0, 1.0), masses=(1.0, 1.0), c_t=(1.0, 1.0),
         return sum(sum(s.energies()) for s in spheres)
 
     e0 = total_energy()
+    initial = _snapshot(spheres)
     rdot0 = second.velocity - first.velocity
     normal0 = None
     rows = []
-    t, steps, overshoots = 0.0, 0, 0
-    xi = np.zeros(2)
+    t, t_prev, steps, overshoots = 0.0, 0.0, 0, 0
+    minima = np.zeros((1, 3))
     while steps < max_steps:
         steps += 1
-        g, xi, world, c1, c2 = _gap_search(pair, t, xi, spheres)
-        if not math.isfinite(g):
-            raise RuntimeError(f"gap evaluation failed at t = {t:.6g}")
-        if g < -tolerance:  # landed in an overlap: back to the first zero
+        minima, world, c1, c2 = _gap_search(pair, t, minima[:, 1:], spheres)
+        if minima[0, 0] < -tolerance:  # landed in an overlap: back to the first zero
             overshoots += 1
-            t, g, xi, world = _bisect_back(pair, spheres, t_prev, t, xi, tolerance)
-        rate = _gap_rate(pair, spheres, t, xi, world)
-        if g <= tolerance and rate < 0:
+            t, minima, world = _bisect_back(pair, spheres, t_prev, t, minima, tolerance)
+        rates = [_gap_rate(pair, spheres, t, m[1:], world) for m in minima]
+        g, xi = minima[0, 0], minima[0, 1:]
+        if g <= tolerance and rates[0] < 0:
             row = _delta_collision(spheres, pair, t, xi, world, mu)
             if normal0 is None:
                 normal0 = world[0].copy()
@@ -344,14 +346,14 @@ def collide(v, *, b=0.0, radii=(1.0, 1.0), masses=(1.0, 1.0), c_t=(1.0, 1.0),
         sep = c2 - c1
         amp = sum(s.bounds()[0] for s in spheres)
         if (second.velocity - first.velocity) @ sep > 0 and (
-            np.linalg.norm(sep) - radii[0] - radii[1] > 2 * amp + tolerance
+            np.linalg.norm(sep) - radii[0] - radii[1] > amp + tolerance
         ):
             break
         t_prev = t
         if search == "fixed":
             t = t + fixed_dt
             continue
-        t = t + _bounded_step(spheres, g, rate)
+        t = t + _bounded_step(spheres, minima[:, 0], rates)
     else:
         raise RuntimeError(f"no end of the collision within max_steps = {max_steps}")
 
@@ -359,7 +361,7 @@ def collide(v, *, b=0.0, radii=(1.0, 1.0), masses=(1.0, 1.0), c_t=(1.0, 1.0),
     n0 = normal0 if normal0 is not None else rdot0 / np.linalg.norm(rdot0)
     epsilon = -float(rdot @ n0) / float(rdot0 @ n0)
     e1 = total_energy()
-    return _dataset(rows, dict(
+    return _dataset(rows, initial, spheres, dict(
         epsilon=epsilon,
         energy_ratio=float(rdot @ rdot) / float(rdot0 @ rdot0),
         duration=(rows[-1]["time"] - rows[0]["time"]) if rows else 0.0,
@@ -373,32 +375,55 @@ def collide(v, *, b=0.0, radii=(1.0, 1.0), masses=(1.0, 1.0), c_t=(1.0, 1.0),
     ))  # fmt: skip
 
 
-def _gap_search(pair, t, xi, spheres):
-    """G(t) from the previous minimiser and the best point of a grid over the contact cap."""
+def _gap_search(pair, t, starts, spheres):
+    """Local minima of g at time ``t``, lowest first: rows (g, ξ₁, ξ₂).
+
+    Descends from ``starts`` (the previous minima) and from the best points of a polar
+    grid over the contact cap, and keeps the distinct minima.
+    """
     world, c1, c2 = pair.set_time(t)
     s1, s2 = (s.surface for s in spheres)
     undeformed = float(np.linalg.norm(c2 - c1)) - spheres[0].radius - spheres[1].radius
     amp = sum(s.bounds()[0] for s in spheres)
-    g0 = contact.gap_grid(s1, s2, xi[None, :])[0]
+    g0 = float(np.nanmin(contact.gap_grid(s1, s2, starts)))
     cap = contact.contact_cap(g0, undeformed, amp, (spheres[0].radius, spheres[1].radius))
     grid = _CAP_GRID * cap
     values = contact.gap_grid(s1, s2, grid)
-    starts = np.stack([xi, grid[int(np.nanargmin(values))]])
-    g, x1, x2, n_eval = contact.minimise_gap(s1, s2, starts, pair.inverse_curvature)
-    pair.evaluations += n_eval + 1 + len(grid)
-    return g, np.array([x1, x2]), world, c1, c2
+    chosen = []
+    for k in np.argsort(values):
+        if not np.isfinite(values[k]) or len(chosen) == _GRID_STARTS:
+            break
+        if all(np.hypot(*(grid[k] - grid[j])) > 0.3 * cap for j in chosen):
+            chosen.append(k)
+    found, n_eval = contact.minimise_gap(s1, s2, np.concatenate([starts, grid[chosen]]),
+                                         pair.inverse_curvature)  # fmt: skip
+    pair.evaluations += n_eval + len(starts) + len(grid)
+    found = found[np.isfinite(found[:, 0])]
+    found = found[np.argsort(found[:, 0])]
+    minima = []
+    for row in found:
+        if all(np.hypot(*(row[1:] - m[1:])) > 1e-6 * max(cap, 1e-6) for m in minima):
+            minima.append(row)
+    if not minima:
+        raise RuntimeError(f"gap evaluation failed at t = {t:.6g}")
+    minima = np.array(minima[:_KEEP_MINIMA])
+    if minima.shape[0] > 1:
+        pair.set_time(t)
+    return minima, world, c1, c2
 
 
-def _hex_grid(rings):
+def _polar_grid(rings, per_ring):
     pts = [(0.0, 0.0)]
     for r in range(1, rings + 1):
-        for k in range(6 * r):
-            a = 2 * math.pi * k / (6 * r)
+        for k in range(per_ring):
+            a = 2 * math.pi * (k + 0.5 * (r % 2)) / per_ring
             pts.append((r / rings * math.cos(a), r / rings * math.sin(a)))
     return np.array(pts)
 
 
-_CAP_GRID = _hex_grid(2)
+_CAP_GRID = _polar_grid(4, 12)
+_GRID_STARTS = 4
+_KEEP_MINIMA = 6
 
 
 def _material_velocity(sphere, t, theta, phi, point):
@@ -434,8 +459,9 @@ def _gap_rate(pair, spheres, t, xi, world):
     return rates[1] - rates[0]
 
 
-def _bounded_step(spheres, g, rate):
-    """The larger of the first- and second-order steps the bounds allow (see collide)."""
+def _bounded_step(spheres, gaps, rates):
+    """The step the bounds allow (see :func:`collide`): the larger of the first-order
+    step of the least gap and the least second-order step over the local minima."""
     speed = accel = 0.0
     for s in spheres:
         amp, vib, acc = s.bounds()
@@ -445,31 +471,40 @@ def _bounded_step(spheres, g, rate):
         accel += w * w * reach + 2 * w * vib + acc
     rdot = spheres[1].velocity - spheres[0].velocity
     speed += float(np.linalg.norm(rdot))
-    first = g / speed if speed > 0 else math.inf
-    if accel > 0:
-        second = (rate + math.sqrt(max(rate * rate + 2 * accel * max(g, 0.0), 0.0))) / accel
-    else:
-        second = g / -rate if rate < 0 else math.inf
+    first = max(float(gaps[0]), 0.0) / speed if speed > 0 else math.inf
+    second = math.inf
+    for g, rate in zip(gaps, rates, strict=True):
+        g = max(float(g), 0.0)
+        if accel > 0:
+            s2 = (rate + math.sqrt(rate * rate + 2 * accel * g)) / accel
+        else:
+            s2 = g / -rate if rate < 0 else math.inf
+        second = min(second, s2)
     step = max(first, second)
     if not math.isfinite(step):
-        # rigid spheres receding: jump to the end
-        step = 1.0
+        step = 1.0  # rigid spheres receding: on to the end
     return max(step, 1e-15)
 
 
-def _bisect_back(pair, spheres, t_lo, t_hi, xi, tolerance):
-    """First time in (t_lo, t_hi] with 0 ≤ G ≤ tolerance, by bisection on the sign of G."""
+def _bisect_back(pair, spheres, t_lo, t_hi, minima, tolerance):
+    """First time in (t_lo, t_hi] with 0 ≤ G ≤ tolerance, by bisection on the sign of G.
+
+    Every evaluation descends from the minima found at both ends, so that G is the same
+    function of time throughout.
+    """
+    starts = minima[:, 1:]
     for _ in range(200):
         t_mid = 0.5 * (t_lo + t_hi)
-        g, xi_mid, world, _, _ = _gap_search(pair, t_mid, xi, spheres)
-        if g < 0:
+        found, world, _, _ = _gap_search(pair, t_mid, starts, spheres)
+        starts = np.concatenate([found[:, 1:], minima[:, 1:]])[: 2 * _KEEP_MINIMA]
+        if found[0, 0] < 0:
             t_hi = t_mid
         else:
-            t_lo, xi = t_mid, xi_mid
-            if g <= tolerance:
-                return t_mid, g, xi_mid, world
-    g, xi, world, _, _ = _gap_search(pair, t_lo, xi, spheres)
-    return t_lo, g, xi, world
+            t_lo = t_mid
+            if found[0, 0] <= tolerance:
+                return t_mid, found, world
+    found, world, _, _ = _gap_search(pair, t_lo, starts, spheres)
+    return t_lo, found, world
 
 
 def _delta_collision(spheres, pair, t, xi, world, mu):
@@ -516,35 +551,103 @@ def _delta_collision(spheres, pair, t, xi, world, mu):
         sphere.velocity = sphere.velocity + sign * impulse * n / sphere.mass
         sphere.spin = sphere.spin + sign * np.cross(arm, impulse * n) / sphere.inertia  # (4.21)
         sphere.p = sphere.p + sign * impulse * w  # (4.33)
-    energies = [s.energies() for s in spheres]
+    u_after = np.zeros(3)
+    for i, sphere in enumerate(spheres):
+        sign = -1.0 if i == 0 else 1.0
+        w, arm = coupling[i]
+        vel = sphere.velocity + np.cross(sphere.spin, arm) + n * float(w @ sphere.p) / sphere.mass
+        u_after += sign * vel
     return dict(
         time=t, distance=float(np.linalg.norm(spheres[1].centre - spheres[0].centre)),
         velocity=float((spheres[1].velocity - spheres[0].velocity) @ world[0]),
-        c=c, d=d_term, point=p_contact, normal=n, gap=float(points[1] @ n - points[0] @ n),
-        energies=np.array(energies),
+        c=c, d=d_term, point=p_contact, normal=n, separation=float((points[1] - points[0]) @ n),
+        normal_velocity=(float(n @ u), float(n @ u_after)),
+        energies=np.array([s.energies() for s in spheres]), state=_snapshot(spheres),
     )  # fmt: skip
 
 
-def _dataset(rows, attrs):
+def _snapshot(spheres):
+    return [(s.q.copy(), s.p.copy(), s.centre.copy(), s.velocity.copy(), s.spin.copy(),
+             s.frame.copy()) for s in spheres]  # fmt: skip
+
+
+def _dataset(rows, initial, spheres, attrs):
     k = len(rows)
-    energies = np.array([r["energies"] for r in rows]).reshape(k, 2, 4)
-    ds = xr.Dataset(
-        {
-            "time": ("contact", np.array([r["time"] for r in rows]), {"long_name": "time of the δ-collision"}),
-            "distance": ("contact", np.array([r["distance"] for r in rows]), {"long_name": "centre distance |R|"}),
-            "velocity": ("contact", np.array([r["velocity"] for r in rows]),
-                         {"long_name": "relative velocity along the line of centres after the δ-collision"}),
-            "c": ("contact", np.array([r["c"] for r in rows]), {"long_name": "C of (4.38)"}),
-            "d": ("contact", np.array([r["d"] for r in rows]), {"long_name": "D of (4.37) times masses"}),
-            "point": (("contact", "xyz"), np.array([r["point"] for r in rows]).reshape(k, 3),
-                      {"long_name": "contact point"}),
-            "normal": (("contact", "xyz"), np.array([r["normal"] for r in rows]).reshape(k, 3),
-                       {"long_name": "contact normal, from sphere 1 to 2"}),
-            "energy": (("contact", "sphere", "part"), energies,
-                       {"long_name": "energies after the δ-collision"}),
-        },
-        coords={"sphere": [1, 2], "part": ["translation", "rotation", "vibration_kinetic",
-                                           "vibration_potential"], "xyz": ["x", "y", "z"]},
-        attrs=attrs,
-    )  # fmt: skip
-    return ds
+
+    def col(key):
+        return np.array([r[key] for r in rows], dtype=float)
+
+    def var(dims, values, long_name, units):
+        return dims, values, {"long_name": long_name, "units": units}
+
+    length, speed = "length of the radii", "length over time"
+    states = [r["state"] for r in rows]
+    data = {
+        "time": var("contact", col("time"), "time of the δ-collision", "time"),
+        "distance": var("contact", col("distance"), "centre distance |R|", length),
+        "velocity": var(
+            "contact",
+            col("velocity"),
+            "relative centre velocity along the line of centres, after",
+            speed,
+        ),
+        "c": var("contact", col("c"), "C of (4.38): the change of the relative velocity", speed),
+        "d": var("contact", col("d"), "D of (4.37)", "1 / mass"),
+        "separation": var(
+            "contact",
+            col("separation"),
+            "normal distance of the two surface points at the contact",
+            length,
+        ),
+        "normal_velocity": var(
+            ("contact", "side"),
+            col("normal_velocity").reshape(k, 2),
+            "normal relative velocity of the contact points",
+            speed,
+        ),
+        "point": var(("contact", "xyz"), col("point").reshape(k, 3), "contact point", length),
+        "normal": var(
+            ("contact", "xyz"),
+            col("normal").reshape(k, 3),
+            "contact normal, from sphere 1 to sphere 2",
+            "1",
+        ),
+        "energy": var(
+            ("contact", "sphere", "part"),
+            col("energies").reshape(k, 2, 4),
+            "energies after the δ-collision",
+            "mass length² / time²",
+        ),
+    }
+    names = ("centre", "centre_velocity", "spin", "frame")
+    units = (length, speed, "1 / time", "1")
+    shapes = ((3,), (3,), (3,), (3, 3))
+    dims = (("xyz",), ("xyz",), ("xyz",), ("xyz", "body"))
+    for j, (name, unit, shape, dim) in enumerate(zip(names, units, shapes, dims, strict=True)):
+        after = np.array([[st[i][2 + j] for i in range(2)] for st in states]).reshape(k, 2, *shape)
+        data[name] = var(("contact", "sphere", *dim), after, f"{name} after the δ-collision", unit)
+        start = np.array([initial[i][2 + j] for i in range(2)])
+        data[f"initial_{name}"] = var(("sphere", *dim), start, f"{name} at t = 0", unit)
+    for i, sphere in enumerate(spheres, start=1):
+        mode = f"mode_{i}"
+        for j, name in enumerate(("q", "p")):
+            unit = length if name == "q" else "mass length / time"
+            values = np.array([st[i - 1][j] for st in states]).reshape(k, len(sphere.modes))
+            data[f"{name}{i}"] = var(("contact", mode), values,
+                                     f"mode {'coordinates' if j == 0 else 'momenta'} of sphere {i} "
+                                     "after the δ-collision", unit)  # fmt: skip
+            data[f"initial_{name}{i}"] = var(mode, initial[i - 1][j],
+                                             f"{name} of sphere {i} at t = 0", unit)  # fmt: skip
+        data[f"omega_{i}"] = var(
+            mode, sphere.omega, f"angular frequencies of sphere {i}", "1 / time"
+        )
+        for index in ("n", "m", "l"):
+            data[f"{index}_{i}"] = (
+                mode,
+                getattr(sphere.modes, index),
+                {"long_name": f"mode index {index}"},
+            )
+    parts = ["translation", "rotation", "vibration_kinetic", "vibration_potential"]
+    coords = {"sphere": [1, 2], "side": ["before", "after"], "xyz": ["x", "y", "z"],
+              "body": ["x", "y", "z"], "part": parts}  # fmt: skip
+    return xr.Dataset(data, coords=coords, attrs=attrs)

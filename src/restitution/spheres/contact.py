@@ -17,8 +17,10 @@ A point of sphere i is x = C_i + T_i p(θ, φ) with p = r̂ (R + S) + ∇₁T (m
 :mod:`.surface`), so h_i(ξ) needs the body angles (θ, φ) whose point projects onto ξ:
 two equations solved by Newton's method from the undeformed sphere's angles, which
 converges in a few steps because the deformation is small. g is minimised by BFGS
-from the starts the caller gives (the previous minimiser and the best point of a grid
-over the region where contact is possible, :func:`contact_cap`).
+from the starts the caller gives (the previous local minima and the best points of a
+grid over the region where contact is possible, :func:`contact_cap`). All the local
+minima found are kept: after a δ-collision on a ring of near-contacts (two quiet
+spheres head-on, ch. 4.4) the other side of the ring still approaches.
 
 All kernels take the :class:`Surface` bundle of each sphere, whose arrays the caller
 updates in place for the time of the evaluation.
@@ -37,8 +39,6 @@ from typing import NamedTuple
 
 import numba
 import numpy as np
-
-from .surface import _harmonics_at
 
 __all__ = ["Surface", "contact_cap", "gap_at", "minimise_gap", "surface_bundle"]
 
@@ -62,33 +62,101 @@ class Surface(NamedTuple):
     harm: np.ndarray
     #: Body angles (θ, φ) of the last point solved for.
     angles: np.ndarray
+    #: Coefficients of the Legendre recurrences (:func:`legendre_tables`).
+    rec_a: np.ndarray
+    rec_b: np.ndarray
+    rec_d: np.ndarray
+
+
+def legendre_tables(n_max):
+    """Coefficients of the recurrences of the normalised P̄_n^m (as in :mod:`.surface`).
+
+    P̄_n^m = a_nm (x P̄_{n−1}^m − b_nm P̄_{n−2}^m) and
+    ∂θP̄_n^m = (n x P̄_n^m − d_nm P̄_{n−1}^m)/sin θ, tabulated once per n_max so that a
+    point costs multiply-adds only.
+    """
+    a = np.zeros((n_max + 1, n_max + 1))
+    b = np.zeros((n_max + 1, n_max + 1))
+    d = np.zeros((n_max + 1, n_max + 1))
+    for n in range(n_max + 1):
+        for m in range(n + 1):
+            if n >= m + 2:
+                a[n, m] = math.sqrt((4.0 * n * n - 1.0) / (n * n - m * m))
+                b[n, m] = math.sqrt(((n - 1.0) ** 2 - m * m) / (4.0 * (n - 1.0) ** 2 - 1.0))
+            if n > 0:
+                d[n, m] = math.sqrt((2.0 * n + 1.0) * (n * n - m * m) / (2.0 * n - 1.0))
+    return a, b, d
 
 
 def surface_bundle(n_max, radius, side):
     """A :class:`Surface` with zero deformation and an identity frame."""
-    nh = (int(n_max) + 1) ** 2
-    return Surface(int(n_max), float(radius), float(side), np.zeros(nh), np.zeros(nh),
-                   np.eye(3), np.zeros(3), np.zeros((n_max + 1, n_max + 1)),
-                   np.zeros((nh, 6)), np.zeros(2))  # fmt: skip
+    n_max = int(n_max)
+    nh = (n_max + 1) ** 2
+    return Surface(n_max, float(radius), float(side), np.zeros(nh), np.zeros(nh), np.eye(3),
+                   np.zeros(3), np.zeros((n_max + 1, n_max + 1)), np.zeros((nh, 6)),
+                   np.zeros(2), *legendre_tables(n_max))  # fmt: skip
+
+
+@numba.njit(cache=True, nogil=True, fastmath=True)
+def _sums(s, theta, phi, sc, tc):
+    """Σ sc Y, ∂θ, ∂φ and Σ tc ∂θY, ∂φY, ∂θθY, ∂θφY, ∂φφY over all harmonics at (θ, φ).
+
+    Fused: the normalised Legendre functions by their recurrences, cos mφ and sin mφ by
+    angle addition, and the sums in the same pass (no table of harmonics).
+    """
+    n_max, p, rec_a, rec_b, rec_d = s.n_max, s.legendre, s.rec_a, s.rec_b, s.rec_d
+    x, sn = math.cos(theta), math.sin(theta)
+    p[0, 0] = 1.0 / math.sqrt(4.0 * math.pi)
+    for m in range(1, n_max + 1):
+        p[m, m] = math.sqrt((2.0 * m + 1.0) / (2.0 * m)) * sn * p[m - 1, m - 1]
+    for m in range(0, n_max):
+        p[m + 1, m] = math.sqrt(2.0 * m + 3.0) * x * p[m, m]
+    for m in range(0, n_max + 1):
+        for n in range(m + 2, n_max + 1):
+            p[n, m] = rec_a[n, m] * (x * p[n - 1, m] - rec_b[n, m] * p[n - 2, m])
+    inv_s = 1.0 / sn
+    cot = x * inv_s
+    c1, s1 = math.cos(phi), math.sin(phi)
+    cm, sm = 1.0, 0.0
+    r2 = math.sqrt(2.0)
+    sv = st = sp = tt = tp = ttt = ttp = tpp = 0.0
+    for m in range(0, n_max + 1):
+        mm = m * m
+        for n in range(m, n_max + 1):
+            pnm = p[n, m]
+            below = p[n - 1, m] if n - 1 >= m else 0.0
+            dp = (n * x * pnm - rec_d[n, m] * below) * inv_s
+            ddp = -cot * dp - (n * (n + 1.0) - mm * inv_s * inv_s) * pnm
+            row = n * n + n
+            if m == 0:
+                a, b = sc[row], tc[row]
+                sv += a * pnm
+                st += a * dp
+                tt += b * dp
+                ttt += b * ddp
+            else:
+                ap, am = sc[row + m], sc[row - m]
+                bp, bm = tc[row + m], tc[row - m]
+                fa = r2 * (ap * cm + am * sm)  # Σ over ±m of a Y / P̄
+                ga = r2 * m * (am * cm - ap * sm)  # its φ-derivative
+                fb = r2 * (bp * cm + bm * sm)
+                gb = r2 * m * (bm * cm - bp * sm)
+                sv += pnm * fa
+                st += dp * fa
+                sp += pnm * ga
+                tt += dp * fb
+                tp += pnm * gb
+                ttt += ddp * fb
+                ttp += dp * gb
+                tpp -= mm * pnm * fb
+        cm, sm = cm * c1 - sm * s1, sm * c1 + cm * s1
+    return sv, st, sp, tt, tp, ttt, ttp, tpp
 
 
 @numba.njit(cache=True, nogil=True)
 def body_point(s, theta, phi, out):
     """Point p(θ, φ) of the deformed surface and ∂θp, ∂φp (body frame) into out[3, 3]."""
-    _harmonics_at(s.n_max, theta, phi, s.legendre, s.harm)
-    sv = st = sp = 0.0
-    tt = tp = ttt = ttp = tpp = 0.0
-    h = s.harm
-    for i in range(h.shape[0]):
-        a, b = s.s_coef[i], s.t_coef[i]
-        sv += a * h[i, 0]
-        st += a * h[i, 1]
-        sp += a * h[i, 2]
-        tt += b * h[i, 1]
-        tp += b * h[i, 2]
-        ttt += b * h[i, 3]
-        ttp += b * h[i, 4]
-        tpp += b * h[i, 5]
+    sv, st, sp, tt, tp, ttt, ttp, tpp = _sums(s, theta, phi, s.s_coef, s.t_coef)
     sn, cs = math.sin(theta), math.cos(theta)
     sf, cf = math.sin(phi), math.cos(phi)
     rad = s.radius + sv
@@ -108,13 +176,7 @@ def body_point(s, theta, phi, out):
 @numba.njit(cache=True, nogil=True)
 def body_velocity(s, sdot, tdot, theta, phi):
     """Displacement velocity r̂ Ṡ + ∇₁Ṫ at (θ, φ), body frame, for coefficients Ṡ, Ṫ."""
-    _harmonics_at(s.n_max, theta, phi, s.legendre, s.harm)
-    sv = tt = tp = 0.0
-    h = s.harm
-    for i in range(h.shape[0]):
-        sv += sdot[i] * h[i, 0]
-        tt += tdot[i] * h[i, 1]
-        tp += tdot[i] * h[i, 2]
+    sv, _, _, tt, tp, _, _, _ = _sums(s, theta, phi, sdot, tdot)
     sn, cs = math.sin(theta), math.cos(theta)
     sf, cf = math.sin(phi), math.cos(phi)
     out = np.empty(3)
@@ -193,13 +255,14 @@ def gap_grid(s1, s2, points):
 
 @numba.njit(cache=True, nogil=True)
 def minimise_gap(s1, s2, starts, inverse_curvature):
-    """Least g over BFGS descents from each row of ``starts``: (G, ξ₁, ξ₂, evaluations).
+    """BFGS descents of g from each row of ``starts``: rows (g, ξ₁, ξ₂) and the evaluations.
 
     ``inverse_curvature`` is the initial inverse Hessian, R₁R₂/(R₁ + R₂) for the
-    undeformed spheres. Stops when the predicted further decrease is below 1e-17.
+    undeformed spheres. A descent stops when the predicted further decrease is below
+    1e-17 or when eight halvings of the step find no decrease (the rounding floor of g).
     """
     work = np.empty((3, 3))
-    best, bx1, bx2 = math.inf, math.nan, math.nan
+    out = np.full((starts.shape[0], 3), np.nan)
     evaluations = 0
     for k in range(starts.shape[0]):
         x1, x2 = starts[k, 0], starts[k, 1]
@@ -215,14 +278,16 @@ def minimise_gap(s1, s2, starts, inverse_curvature):
             if -slope < 2e-17:
                 break
             step = 1.0
-            while True:
+            accepted = False
+            for _ in range(9):
                 n1, n2 = x1 + step * d1, x2 + step * d2
                 gn, gn1, gn2 = gap_at(s1, s2, n1, n2, work)
                 evaluations += 1
-                if (math.isfinite(gn) and gn <= g + 1e-4 * step * slope) or step < 1e-10:
+                if math.isfinite(gn) and gn <= g + 1e-4 * step * slope:
+                    accepted = True
                     break
                 step *= 0.5
-            if not math.isfinite(gn) or gn > g:
+            if not accepted:
                 break
             sx1, sx2 = n1 - x1, n2 - x2
             y1, y2 = gn1 - g1, gn2 - g2
@@ -237,11 +302,8 @@ def minimise_gap(s1, s2, starts, inverse_curvature):
                 h12 += c * sx1 * sx2 - (hy1 * sx2 + sx1 * hy2) / sy
                 h22 += c * sx2 * sx2 - (hy2 * sx2 + sx2 * hy2) / sy
             x1, x2, g, g1, g2 = n1, n2, gn, gn1, gn2
-        if g < best:
-            best, bx1, bx2 = g, x1, x2
-    if math.isfinite(best):
-        gap_at(s1, s2, bx1, bx2, work)  # leave the minimiser's angles in s.angles
-    return best, bx1, bx2, evaluations
+        out[k, 0], out[k, 1], out[k, 2] = g, x1, x2
+    return out, evaluations
 
 
 def contact_cap(gap, undeformed_gap, amplitude, radii):
