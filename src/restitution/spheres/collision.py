@@ -346,7 +346,7 @@ def collide(v, *, b=0.0, radii=(1.0, 1.0), masses=(1.0, 1.0), c_t=(1.0, 1.0),
         sep = c2 - c1
         amp = sum(s.bounds()[0] for s in spheres)
         if (second.velocity - first.velocity) @ sep > 0 and (
-            np.linalg.norm(sep) - radii[0] - radii[1] > amp + tolerance
+            np.linalg.norm(sep) - radii[0] - radii[1] > amp
         ):
             break
         t_prev = t

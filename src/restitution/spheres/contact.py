@@ -215,6 +215,8 @@ def height(s, x1, x2, work):
         j11, j12 = _dot(axes, 1, work[1]), _dot(axes, 1, work[2])
         j21, j22 = _dot(axes, 2, work[1]), _dot(axes, 2, work[2])
         det = j11 * j22 - j12 * j21
+        if det == 0.0:
+            return math.nan, math.nan, math.nan
         dth = (j22 * f1 - j12 * f2) / det
         dph = (-j21 * f1 + j11 * f2) / det
         theta -= dth
@@ -228,6 +230,8 @@ def height(s, x1, x2, work):
     j11, j12 = _dot(axes, 1, work[1]), _dot(axes, 1, work[2])
     j21, j22 = _dot(axes, 2, work[1]), _dot(axes, 2, work[2])
     det = j11 * j22 - j12 * j21
+    if det == 0.0:
+        return math.nan, math.nan, math.nan
     ht, hp = _dot(axes, 0, work[1]), _dot(axes, 0, work[2])
     s.angles[0] = theta
     s.angles[1] = phi

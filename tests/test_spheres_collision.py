@@ -1,0 +1,239 @@
+"""The two-sphere δ-collision simulator (thesis ch. 4.4–4.6, 5.2)."""
+
+import numpy as np
+import pytest
+from scipy.optimize import brentq
+
+from restitution.spheres import mode_set
+from restitution.spheres.collision import collide, thesis_units
+
+FEW = dict(omega_max=8.0, seed=3)  # 64 modes per sphere, n ≤ 5
+
+
+@pytest.fixture(scope="module")
+def oblique():
+    """An oblique collision with a visible initial excitation (so that it rotates)."""
+    return collide(0.05, b=0.6, noise=1e-4, **FEW)
+
+
+def test_rigid_spheres_reflect_specularly():
+    """No modes: one δ-collision, ε = 1, the normal component reversed (ch. 4.4)."""
+    head_on = collide(0.1, omega_max=0)
+    assert head_on.attrs["n_contacts"] == 1
+    assert head_on.attrs["epsilon"] == pytest.approx(1.0, abs=1e-14)
+    b = 1.2
+    ds = collide(0.1, b=b, omega_max=0)
+    assert ds.attrs["n_contacts"] == 1
+    n = ds.normal.values[0]
+    assert n[1] == pytest.approx(b / 2, abs=1e-6)  # the line of centres at contact
+    v0 = ds.initial_centre_velocity.values[1] - ds.initial_centre_velocity.values[0]
+    v1 = ds.centre_velocity.values[0, 1] - ds.centre_velocity.values[0, 0]
+    np.testing.assert_allclose(v1, v0 - 2 * (v0 @ n) * n, atol=1e-15)
+    np.testing.assert_allclose(ds.spin.values, 0.0, atol=1e-15)  # X ∥ n for spheres
+
+
+def _totals(ds, masses=(1.0, 1.0), radii=(1.0, 1.0)):
+    """Energy, momentum and angular momentum after every δ-collision, and initially."""
+    m = np.array(masses)[:, None]
+    inertia = 0.4 * np.array(masses) * np.array(radii) ** 2
+    energy = ds.energy.sum(("sphere", "part")).values
+    momentum = (m * ds.centre_velocity).sum("sphere").values
+    orbital = np.cross(ds.centre.values, m * ds.centre_velocity.values).sum(axis=1)
+    angular = orbital + (inertia[:, None] * ds.spin.values).sum(axis=1)
+    p0 = (m * ds.initial_centre_velocity.values).sum(axis=0)
+    l0 = np.cross(ds.initial_centre.values, m * ds.initial_centre_velocity.values).sum(axis=0)
+    return energy, momentum, angular, p0, l0
+
+
+def test_energy_and_momenta_are_conserved(oblique):
+    """Every δ-collision conserves the total energy (translation, rotation, vibration) to
+    rounding, and linear and angular momentum of the pair."""
+    energy, momentum, angular, p0, l0 = _totals(oblique)
+    e0 = 0.5 * float(np.sum(oblique.initial_centre_velocity.values**2))  # unit masses
+    for i in (1, 2):
+        q, p, w = (oblique[f"{k}{i}"].values for k in ("initial_q", "initial_p", "omega_"))
+        e0 += 0.5 * float(np.sum(p**2 + (w * q) ** 2))
+    assert oblique.attrs["n_contacts"] > 10
+    assert np.max(np.abs(energy / e0 - 1)) < 1e-13
+    assert abs(oblique.attrs["energy_error"]) < 1e-13
+    np.testing.assert_allclose(momentum, np.broadcast_to(p0, momentum.shape), atol=1e-15)
+    np.testing.assert_allclose(angular, np.broadcast_to(l0, angular.shape), atol=1e-14)
+    # the collision rotates the spheres a little (frictionless: through the deformation)
+    assert np.max(np.abs(oblique.spin.values)) > 0
+
+
+def test_each_delta_collision_reverses_the_normal_velocity(oblique):
+    """(4.38) makes the contact points' normal relative velocity change sign (the 3D form
+    of (4.8)), approaching before."""
+    before = oblique.normal_velocity.sel(side="before").values
+    after = oblique.normal_velocity.sel(side="after").values
+    assert np.all(before < 0)
+    np.testing.assert_allclose(after, -before, rtol=1e-10, atol=1e-16)
+
+
+def _state(ds, t, i):
+    """Sphere i's mode coordinates, centre and frame at time t, evolved here from the
+    dataset's last δ-collision before t (an independent free evolution)."""
+    times = ds.time.values
+    k = np.searchsorted(times, t, side="right") - 1
+    tag = f"{i + 1}"
+    if k < 0:
+        q, p = ds[f"initial_q{tag}"].values, ds[f"initial_p{tag}"].values
+        centre, vel = ds.initial_centre.values[i], ds.initial_centre_velocity.values[i]
+        spin, frame, t0 = ds.initial_spin.values[i], ds.initial_frame.values[i], 0.0
+    else:
+        q, p = ds[f"q{tag}"].values[k], ds[f"p{tag}"].values[k]
+        centre, vel = ds.centre.values[k, i], ds.centre_velocity.values[k, i]
+        spin, frame, t0 = ds.spin.values[k, i], ds.frame.values[k, i], times[k]
+    dt = t - t0
+    w = ds[f"omega_{tag}"].values
+    mass = ds.attrs["masses"][i]
+    q_t = q * np.cos(w * dt) + p / (mass * w) * np.sin(w * dt)
+    angle = np.linalg.norm(spin) * dt
+    if angle > 0:
+        from scipy.spatial.transform import Rotation
+
+        frame = Rotation.from_rotvec(spin * dt).as_matrix() @ frame
+    return q_t, centre + vel * dt, frame
+
+
+def _penetration(ds, t, modes, n=41, half_width=0.35, towards=None):
+    """Least radial clearance of sphere 1's surface points from sphere 2's surface.
+
+    Sphere 1 sampled densely (a grid of body angles around the contact); for each point
+    x, sphere 2's surface point in the direction of x is found by a fixed-point iteration
+    on its body angles with :meth:`ModeSet.surface` — no part of the simulator's gap.
+    """
+    (q1, c1, f1), (q2, c2, f2) = (_state(ds, t, i) for i in range(2))
+    (r1, r2) = ds.attrs["radii"]
+    axis = (c2 - c1) if towards is None else (towards - c1)
+    d1 = f1.T @ (axis / np.linalg.norm(axis))  # the centre of the grid, body frame
+    th0, ph0 = np.arccos(d1[2]), np.arctan2(d1[1], d1[0])
+    th, ph = np.meshgrid(th0 + np.linspace(-half_width, half_width, n),
+                         ph0 + np.linspace(-half_width, half_width, n))  # fmt: skip
+    p1, _, _ = modes[0].surface(q1 / r1, th.ravel(), ph.ravel())
+    x = c1 + (r1 * p1) @ f1.T
+    rel = (x - c2) @ f2  # body frame of sphere 2
+    dist = np.linalg.norm(rel, axis=1)
+    target = rel / dist[:, None]
+    th2, ph2 = np.arccos(target[:, 2]), np.arctan2(target[:, 1], target[:, 0])
+    for _ in range(30):  # aim sphere 2's surface point at x: correct the angles
+        p2, _, _ = modes[1].surface(q2 / r2, th2, ph2)
+        got = p2 / np.linalg.norm(p2, axis=1)[:, None]
+        th2 += np.arccos(np.clip(target[:, 2], -1, 1)) - np.arccos(np.clip(got[:, 2], -1, 1))
+        ph2 += np.arctan2(target[:, 1], target[:, 0]) - np.arctan2(got[:, 1], got[:, 0])
+    p2, _, _ = modes[1].surface(q2 / r2, th2, ph2)
+    return float(np.min(dist - r2 * np.linalg.norm(p2, axis=1)))
+
+
+def test_no_interpenetration_by_dense_independent_sampling():
+    """At every δ-collision the surfaces touch to the tolerance and do not overlap, and
+    between δ-collisions they are apart (41 × 41 points of sphere 1 near the contact)."""
+    ds = collide(0.05, noise=1e-4, **FEW)
+    modes = [mode_set(8.0, radius=1.0)] * 2
+    times, points = ds.time.values, ds.point.values
+    at_contacts = [_penetration(ds, t, modes, half_width=0.01, towards=x)
+                   for t, x in zip(times[::3], points[::3], strict=True)]  # fmt: skip
+    wide = [_penetration(ds, t, modes) for t in times[::3]]
+    between = [_penetration(ds, t, modes) for t in 0.5 * (times[1::3] + times[:-1:3])]
+    assert min(at_contacts + wide + between) > -1e-9
+    # touching, within the fine grid's resolution (spacing 5e-4: gap ≲ 1e-7 at a node)
+    assert max(np.abs(at_contacts)) < 2e-7
+
+
+def test_the_fixed_step_misses_contacts():
+    """The thesis' search (fixed steps, here a whole period of the fastest mode) steps over
+    contacts that the bounded search finds; the bounded one never lands in an overlap."""
+    bounded = collide(0.05, **FEW)
+    coarse = collide(0.05, search="fixed", fixed_step=1.0, **FEW)
+    assert bounded.attrs["overshoots"] == 0
+    assert coarse.attrs["n_contacts"] < bounded.attrs["n_contacts"]
+    assert abs(coarse.attrs["epsilon"] - bounded.attrs["epsilon"]) > 1e-4
+
+
+def test_slow_collisions_last_as_long_at_every_velocity():
+    """Few modes, low velocity (ch. 4.6, Fig. 5.5): with the excitation scaled with v, the
+    contact times scale out: v = 0.001 and 0.01 give the same duration and ε."""
+    runs = [collide(v, omega_max=8.0, noise=1e-6 * v, seed=3) for v in (0.001, 0.01)]
+    slow, fast = runs
+    assert slow.attrs["n_contacts"] == fast.attrs["n_contacts"]
+    assert slow.attrs["duration"] == pytest.approx(fast.attrs["duration"], rel=1e-3)
+    assert slow.attrs["epsilon"] == pytest.approx(fast.attrs["epsilon"], abs=1e-4)
+
+
+def _breathing_reference(v, omega_max):
+    """Two spheres with only their n = 0 (breathing) modes, head-on, as a 1D problem:
+    the gap on the axis is |R| − 2 + Σ q u, u = U(1) Y₀₀, solved on a dense time grid with
+    brentq, δ-collisions by (4.38) with X × n = 0 (the rods' scheme of ch. 4.1)."""
+    modes = mode_set(omega_max, n_max=0)
+    u = modes.surface_radial / np.sqrt(4 * np.pi)
+    w = modes.omega
+    q = [np.zeros(len(u)), np.zeros(len(u))]
+    p = [np.zeros(len(u)), np.zeros(len(u))]
+    mu, distance, rdot, t0 = 0.5, 2.0 + 1e-3, -v, 0.0
+    times = []
+
+    def gap(t, state):
+        (qa, pa), (qb, pb), r0, t_ref = state
+        dt = t - t_ref
+        disp = sum(float(np.sum((qq * np.cos(w * dt) + pp / w * np.sin(w * dt)) * u))
+                   for qq, pp in ((qa, pa), (qb, pb)))  # fmt: skip
+        return r0 + rdot * dt - 2.0 - disp  # both surfaces bulge towards the other
+
+    for _ in range(10_000):
+        state = ((q[0], p[0]), (q[1], p[1]), distance, t0)
+        grid = t0 + np.arange(1, 20_000) * (2 * np.pi / w.max()) / 400
+        values = np.array([gap(t, state) for t in grid[:4000]])
+        crossing = np.flatnonzero(values < 0)
+        if rdot > 0 and crossing.size == 0:
+            break
+        j = crossing[0]
+        tc = brentq(gap, grid[j - 1] if j else t0 + 1e-12, grid[j], args=(state,), xtol=1e-15)
+        dt = tc - t0
+        for i in range(2):
+            q[i], p[i] = (q[i] * np.cos(w * dt) + p[i] / w * np.sin(w * dt),
+                          p[i] * np.cos(w * dt) - w * q[i] * np.sin(w * dt))  # fmt: skip
+        distance += rdot * dt
+        # normal relative velocity of the contact points (n = +x from 1 to 2)
+        un = rdot - float(np.sum(p[0] * u)) - float(np.sum(p[1] * u))
+        d = 2 * float(np.sum(u * u))
+        c = -2 * un / (1 + mu * d)
+        rdot += c
+        for i in range(2):
+            p[i] = p[i] - mu * c * u  # both modes are compressed by the push
+        t0 = tc
+        times.append(tc)
+    return np.array(times), rdot / v
+
+
+def test_breathing_modes_reduce_to_the_one_dimensional_scheme():
+    """The one-dimensional limit: with the n = 0 modes only, the spheres stay spherical and
+    touch on the axis, and the simulator reproduces the 1D δ-collision scheme (ch. 4.1)
+    contact by contact."""
+    ds = collide(0.05, omega_max=20.0, n_max=0, noise=0.0)
+    times, epsilon = _breathing_reference(0.05, 20.0)
+    assert ds.attrs["n_contacts"] == len(times) > 1
+    np.testing.assert_allclose(ds.time.values, times, atol=1e-9)
+    assert ds.attrs["epsilon"] == pytest.approx(epsilon, abs=1e-9)
+
+
+def test_thesis_units_of_unequal_spheres():
+    """R₂ = 2R₁ of one material in the units (5.4)–(5.6): radii 3/4 and 3/2."""
+    radii, masses, speeds = thesis_units((1.0, 2.0), (1.0, 8.0), (1.0, 1.0))
+    assert radii == pytest.approx((0.75, 1.5))
+    assert masses == pytest.approx((0.5625, 4.5))
+    assert speeds == pytest.approx((1.0, 1.0))
+
+
+@pytest.mark.parametrize(
+    "kwargs, match",
+    [
+        (dict(v=0.0), "v must be"),
+        (dict(v=0.1, b=2.5), "b must be in"),
+        (dict(v=0.1, radii=(1.0, -1.0)), "radii must be"),
+        (dict(v=0.1, search="adaptive"), "search must be"),
+    ],
+)
+def test_bad_input_is_refused(kwargs, match):
+    with pytest.raises(ValueError, match=match):
+        collide(**kwargs)
