@@ -1,4 +1,4 @@
-"""Elastic spheres: Lamb's vibrational modes (thesis ch. 5.1).
+"""Elastic spheres: Lamb's vibrational modes and two-sphere collisions (thesis ch. 4.4–5).
 
 References
 ----------
@@ -7,7 +7,8 @@ References
    Göttingen (2000).
 """
 
+from .collision import collide, thesis_units
 from .lamb_modes import lamb_spectrum, radial_functions
 from .surface import ModeSet, mode_set
 
-__all__ = ["ModeSet", "lamb_spectrum", "mode_set", "radial_functions"]
+__all__ = ["ModeSet", "collide", "lamb_spectrum", "mode_set", "radial_functions", "thesis_units"]
