@@ -184,7 +184,6 @@ class _Pair:
     def __init__(self, first, second):
         self.spheres = (first, second)
         self.inverse_curvature = first.radius * second.radius / (first.radius + second.radius)
-        self.work = np.empty((3, 3))
         self.evaluations = 0
 
     def set_time(self, t):
@@ -209,18 +208,10 @@ class _Pair:
                           surf.t_coef)  # fmt: skip
         return world, c1, c2
 
-    def gap(self, t, starts):
-        """G(t), its minimiser ξ and the frame; ``starts`` are ξ rows to descend from."""
-        world, c1, c2 = self.set_time(t)
-        s1, s2 = (s.surface for s in self.spheres)
-        g, x1, x2, n_eval = contact.minimise_gap(s1, s2, starts, self.inverse_curvature)
-        self.evaluations += n_eval
-        return g, np.array([x1, x2]), world, c1, c2
 
-
-def _check_pair(name, value, positive=True):
+def _check_pair(name, value):
     pair = tuple(float(x) for x in value)
-    if len(pair) != 2 or not all(math.isfinite(x) and (x > 0 or not positive) for x in pair):
+    if len(pair) != 2 or not all(math.isfinite(x) and x > 0 for x in pair):
         raise ValueError(f"{name} must be two finite positive numbers (got {value!r})")
     return pair
 
@@ -406,10 +397,7 @@ def _gap_search(pair, t, starts, spheres):
             minima.append(row)
     if not minima:
         raise RuntimeError(f"gap evaluation failed at t = {t:.6g}")
-    minima = np.array(minima[:_KEEP_MINIMA])
-    if minima.shape[0] > 1:
-        pair.set_time(t)
-    return minima, world, c1, c2
+    return np.array(minima[:_KEEP_MINIMA]), world, c1, c2
 
 
 def _polar_grid(rings, per_ring):

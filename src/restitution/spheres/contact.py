@@ -40,6 +40,8 @@ from typing import NamedTuple
 import numba
 import numpy as np
 
+from .surface import legendre_fill, legendre_tables
+
 __all__ = ["Surface", "contact_cap", "gap_at", "minimise_gap", "surface_bundle"]
 
 
@@ -62,30 +64,10 @@ class Surface(NamedTuple):
     harm: np.ndarray
     #: Body angles (θ, φ) of the last point solved for.
     angles: np.ndarray
-    #: Coefficients of the Legendre recurrences (:func:`legendre_tables`).
+    #: Coefficients of the Legendre recurrences (:func:`.surface.legendre_tables`).
     rec_a: np.ndarray
     rec_b: np.ndarray
     rec_d: np.ndarray
-
-
-def legendre_tables(n_max):
-    """Coefficients of the recurrences of the normalised P̄_n^m (as in :mod:`.surface`).
-
-    P̄_n^m = a_nm (x P̄_{n−1}^m − b_nm P̄_{n−2}^m) and
-    ∂θP̄_n^m = (n x P̄_n^m − d_nm P̄_{n−1}^m)/sin θ, tabulated once per n_max so that a
-    point costs multiply-adds only.
-    """
-    a = np.zeros((n_max + 1, n_max + 1))
-    b = np.zeros((n_max + 1, n_max + 1))
-    d = np.zeros((n_max + 1, n_max + 1))
-    for n in range(n_max + 1):
-        for m in range(n + 1):
-            if n >= m + 2:
-                a[n, m] = math.sqrt((4.0 * n * n - 1.0) / (n * n - m * m))
-                b[n, m] = math.sqrt(((n - 1.0) ** 2 - m * m) / (4.0 * (n - 1.0) ** 2 - 1.0))
-            if n > 0:
-                d[n, m] = math.sqrt((2.0 * n + 1.0) * (n * n - m * m) / (2.0 * n - 1.0))
-    return a, b, d
 
 
 def surface_bundle(n_max, radius, side):
@@ -104,16 +86,9 @@ def _sums(s, theta, phi, sc, tc):
     Fused: the normalised Legendre functions by their recurrences, cos mφ and sin mφ by
     angle addition, and the sums in the same pass (no table of harmonics).
     """
-    n_max, p, rec_a, rec_b, rec_d = s.n_max, s.legendre, s.rec_a, s.rec_b, s.rec_d
+    n_max, p, rec_d = s.n_max, s.legendre, s.rec_d
     x, sn = math.cos(theta), math.sin(theta)
-    p[0, 0] = 1.0 / math.sqrt(4.0 * math.pi)
-    for m in range(1, n_max + 1):
-        p[m, m] = math.sqrt((2.0 * m + 1.0) / (2.0 * m)) * sn * p[m - 1, m - 1]
-    for m in range(0, n_max):
-        p[m + 1, m] = math.sqrt(2.0 * m + 3.0) * x * p[m, m]
-    for m in range(0, n_max + 1):
-        for n in range(m + 2, n_max + 1):
-            p[n, m] = rec_a[n, m] * (x * p[n - 1, m] - rec_b[n, m] * p[n - 2, m])
+    legendre_fill(n_max, x, sn, p, s.rec_a, s.rec_b)
     inv_s = 1.0 / sn
     cot = x * inv_s
     c1, s1 = math.cos(phi), math.sin(phi)

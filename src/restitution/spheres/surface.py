@@ -50,15 +50,29 @@ def _harmonic_index(n, m):
     return n * n + n + m
 
 
-@numba.njit(cache=True, nogil=True)
-def _harmonics_at(n_max, theta, phi, p, out):
-    """Y_nm and its first and second derivatives at one point into out[(n+1)², 6].
+def legendre_tables(n_max):
+    """Coefficients of the recurrences of the normalised P̄_n^m, tabulated once per n_max.
 
-    ``p`` is scratch of shape (n_max + 1, n_max + 1) for P̄_n^m.
+    P̄_n^m = a_nm (x P̄_{n−1}^m − b_nm P̄_{n−2}^m) and
+    ∂θP̄_n^m = (n x P̄_n^m − d_nm P̄_{n−1}^m)/sin θ, so that a point costs multiply-adds.
     """
-    x = math.cos(theta)
-    s = math.sin(theta)
-    # P̄_n^m by the standard recurrences (no Condon–Shortley phase)
+    a = np.zeros((n_max + 1, n_max + 1))
+    b = np.zeros((n_max + 1, n_max + 1))
+    d = np.zeros((n_max + 1, n_max + 1))
+    for n in range(n_max + 1):
+        for m in range(n + 1):
+            if n >= m + 2:
+                a[n, m] = math.sqrt((4.0 * n * n - 1.0) / (n * n - m * m))
+                b[n, m] = math.sqrt(((n - 1.0) ** 2 - m * m) / (4.0 * (n - 1.0) ** 2 - 1.0))
+            if n > 0:
+                d[n, m] = math.sqrt((2.0 * n + 1.0) * (n * n - m * m) / (2.0 * n - 1.0))
+    return a, b, d
+
+
+@numba.njit(cache=True, nogil=True)
+def legendre_fill(n_max, x, s, p, rec_a, rec_b):
+    """P̄_n^m(x), s = sin θ, into p[n, m] by the standard recurrences (no Condon–Shortley
+    phase)."""
     p[0, 0] = 1.0 / math.sqrt(4.0 * math.pi)
     for m in range(1, n_max + 1):
         p[m, m] = math.sqrt((2.0 * m + 1.0) / (2.0 * m)) * s * p[m - 1, m - 1]
@@ -66,16 +80,25 @@ def _harmonics_at(n_max, theta, phi, p, out):
         p[m + 1, m] = math.sqrt(2.0 * m + 3.0) * x * p[m, m]
     for m in range(0, n_max + 1):
         for n in range(m + 2, n_max + 1):
-            a = math.sqrt((4.0 * n * n - 1.0) / (n * n - m * m))
-            b = math.sqrt(((n - 1.0) ** 2 - m * m) / (4.0 * (n - 1.0) ** 2 - 1.0))
-            p[n, m] = a * (x * p[n - 1, m] - b * p[n - 2, m])
+            p[n, m] = rec_a[n, m] * (x * p[n - 1, m] - rec_b[n, m] * p[n - 2, m])
+
+
+@numba.njit(cache=True, nogil=True)
+def _harmonics_at(n_max, theta, phi, p, out, rec_a, rec_b, rec_d):
+    """Y_nm and its first and second derivatives at one point into out[(n+1)², 6].
+
+    ``p`` is scratch of shape (n_max + 1, n_max + 1) for P̄_n^m; ``rec_*`` the tables of
+    :func:`legendre_tables`.
+    """
+    x = math.cos(theta)
+    s = math.sin(theta)
+    legendre_fill(n_max, x, s, p, rec_a, rec_b)
     cot = x / s
     for n in range(0, n_max + 1):
         for m in range(0, n + 1):
             pnm = p[n, m]
             below = p[n - 1, m] if n - 1 >= m else 0.0
-            dp = (n * x * pnm - math.sqrt((2.0 * n + 1.0) * (n * n - m * m) / (2.0 * n - 1.0))
-                  * below) / s if n > 0 else 0.0  # fmt: skip
+            dp = (n * x * pnm - rec_d[n, m] * below) / s if n > 0 else 0.0
             ddp = -cot * dp - (n * (n + 1.0) - m * m / (s * s)) * pnm
             if m == 0:
                 row = n * n + n
@@ -102,10 +125,10 @@ def _harmonics_at(n_max, theta, phi, p, out):
 
 
 @numba.njit(cache=True, nogil=True)
-def _harmonics_many(n_max, theta, phi, out):
+def _harmonics_many(n_max, theta, phi, out, rec_a, rec_b, rec_d):
     p = np.zeros((n_max + 1, n_max + 1))
     for i in range(theta.shape[0]):
-        _harmonics_at(n_max, theta[i], phi[i], p, out[i])
+        _harmonics_at(n_max, theta[i], phi[i], p, out[i], rec_a, rec_b, rec_d)
 
 
 def harmonics(n_max, theta, phi):
@@ -121,7 +144,8 @@ def harmonics(n_max, theta, phi):
         raise ValueError("harmonics() is singular at the poles (sin θ = 0)")
     out = np.empty((theta.size, (int(n_max) + 1) ** 2, N_DERIVATIVES))
     _harmonics_many(int(n_max), np.ascontiguousarray(theta.ravel()),
-                    np.ascontiguousarray(phi.ravel()), out)  # fmt: skip
+                    np.ascontiguousarray(phi.ravel()), out,
+                    *legendre_tables(int(n_max)))  # fmt: skip
     return out.reshape(*theta.shape, (int(n_max) + 1) ** 2, N_DERIVATIVES)
 
 
