@@ -28,9 +28,10 @@ as N_mod → ∞, to τ(1 − τ/Γ_i)/(2β): the periodic Brownian bridge of (2
 Representation. Each mode's displacement is q_iν(t) = Re(a_iν e^{iω_iν t}) in a frame
 fixed at the start of the collision, and c_iν = u⁰_iν a_iν, so that the vibrational
 part of the end-to-end distance (2.2) is V(t) = Re Σ_ν c_iν w_i^ν with w_i =
-e^{2πit/Γ_i}: a polynomial in one phase factor per rod. Evaluating it costs one sine
-and cosine per rod and a complex multiply-add per mode (the powers w^ν by recurrence in
-blocks), no transcendental call per mode. A δ-collision at t_c adds
+e^{2πit/Γ_i}: a polynomial in one phase factor per rod. Evaluating it and its first three
+time derivatives costs one sine and cosine per rod, a complex multiply and four
+multiply-adds per mode (the powers w^ν by recurrence in blocks), no transcendental call
+per mode. A δ-collision at t_c adds
 −2iC/(Γ_i ω_iν) w_i(t_c)^{−ν} to c_iν: the energy of every mode changes, |a| does not
 drift between contacts.
 
@@ -39,18 +40,21 @@ Contact detection that cannot miss a contact
 Between δ-collisions the gap r(t) = R(t) − (l₁ + l₂)/2 + V(t) obeys, for every split of
 the modes at a block boundary k (fixed until the next contact),
 
-    r(t + s) ≥ R(t) − (l₁ + l₂)/2 + V_<k(t) − A_≥k + (Ṙ + V̇_<k(t)) s − M_<k s²/2,
+    r(t + s) ≥ R(t) − (l₁ + l₂)/2 + V_<k(t) − A_≥k + (Ṙ + V̇_<k(t)) s
+               + min(V̈_<k(t), 0) s²/2 + min(V⃛_<k(t), 0) s³/6 − B_<k s⁴/24,
 
 A_≥k = Σ_{ν≥k}|c_ν| bounding the modes above the cut (|V_≥k| ≤ A_≥k) and
-M_<k = Σ_{ν<k}|c_ν| ω_ν² those below (|V̈_<k| ≤ M_<k). Each split certifies r > 0 up to
-the first zero of its quadratic, and the search steps by the largest of these, so
-r > 0 on every step it takes. With every mode below the cut this is the Taylor bound,
-which converges to the first zero of r from the left, quadratically where r crosses it
-with a finite slope; with none, the amplitude bound, which jumps over the approach. A
-contact is a time where 0 ≤ r ≤ ``tolerance`` and ṙ < 0. The collision is over when
-Ṙ > 0 and R − (l₁ + l₂)/2 ≥ A = Σ|c_ν|: from then on the amplitude bound is positive for
-every s > 0, so no contact can ever follow (the modes are free and bounded by A, while
-R grows linearly).
+B_<k = Σ_{ν<k}|c_ν| ω_ν⁴ those below (|V_<k⁗| ≤ B_<k, Taylor's remainder). Keeping only
+the negative second and third derivatives makes the bound a concave quartic in s, so it
+is positive from 0 to its first root and every trial point either certifies a step or
+lies past the root; each split certifies r > 0 up to that root, and the search steps by
+the largest of these, so r > 0 on every step it takes. With every mode below the cut
+this is the Taylor bound, which converges to the first zero of r from the left,
+quadratically where r crosses it with a finite slope; with none, the amplitude bound,
+which jumps over the approach. A contact is a time where 0 ≤ r ≤ ``tolerance`` and
+ṙ < 0. The collision is over when Ṙ > 0 and R − (l₁ + l₂)/2 ≥ A = Σ|c_ν|: from then on
+the amplitude bound is positive for every s > 0, so no contact can ever follow (the
+modes are free and bounded by A, while R grows linearly).
 
 The fixed-step search of the thesis is kept as a baseline (``search="fixed"``): it
 steps by a fixed Δt and brackets a contact only where r < 0 at a step's end, so it
@@ -186,25 +190,28 @@ def thermal_modes(modes: RodModes, beta, rng, n):
 
 @numba.njit(cache=True, nogil=True, fastmath=_FASTMATH)
 def _evaluate(t, sep0, vel, t0, c1r, c1i, c2r, c2i, modes, work):
-    """The gap r(t) and its rate ṙ(t), and the partial sums of both rods' V and V̇.
+    """The gap r(t) and its first three time derivatives, and their partial sums.
 
-    V_i(t) = Re Σ c_ν w_i^ν, w_i = e^{iω_i t}; work.cum_v1[k], work.cum_dv1[k] (and for
-    rod 2) are the sums over blocks 0 … k−1. The powers: w^{kB+j+1} = w^{kB} · w^{j+1},
-    the block's w^{kB} factored out of its sum; w^{j+1} by doubling, w^{kB} by
-    recurrence (error ≤ (n_blocks + log₂ B) roundings). One function for both rods,
-    with no helper calls in its loops: numba reference-counts the arrays passed to
-    helpers, which costs more than the evaluation of a few hundred modes.
+    V_i(t) = Re Σ c_ν w_i^ν, w_i = e^{iω_i t}, and V_i^(q) = Re (iω_i)^q Σ ν^q c_ν w_i^ν;
+    work.cum1[q, k] (and cum2 for rod 2) is the sum of V^(q) over blocks 0 … k−1. The
+    powers: w^{kB+j+1} = w^{kB} · w^{j+1}, the block's w^{kB} factored out of its sums
+    and ν^q = (ν₀ + j)^q expanded in the block's moments Σ j^r c w^{j+1}; w^{j+1} by
+    doubling, w^{kB} by recurrence (error ≤ (n_blocks + log₂ B) roundings). One function
+    for both rods, with no helper calls in its loops: numba reference-counts the arrays
+    passed to helpers, which costs more than the evaluation of a few hundred modes.
     """
     nb, bsz = c1r.shape
-    s_re, s_im = work.s_re, work.s_im
+    s_re, s_im, jw = work.s_re, work.s_im, work.weights
     gap = sep0 + vel * (t - t0)
     rate = vel
+    acc = 0.0
+    jerk = 0.0
     for rod in range(2):
         if rod == 0:
-            c_re, c_im, cum_v, cum_dv = c1r, c1i, work.cum_v1, work.cum_dv1
+            c_re, c_im, cum = c1r, c1i, work.cum1
             omega1 = modes.fundamental_short
         else:
-            c_re, c_im, cum_v, cum_dv = c2r, c2i, work.cum_v2, work.cum_dv2
+            c_re, c_im, cum = c2r, c2i, work.cum2
             omega1 = modes.fundamental_long
         theta = omega1 * t
         s_re[0] = math.cos(theta)
@@ -219,84 +226,119 @@ def _evaluate(t, sep0, vel, t0, c1r, c1i, c2r, c2i, modes, work):
             m *= 2
         step_r = s_re[bsz - 1]  # w^B
         step_i = s_im[bsz - 1]
+        w2 = omega1 * omega1
+        w3 = w2 * omega1
         br = 1.0
         bi = 0.0
-        v = 0.0
-        dv = 0.0
-        cum_v[0] = 0.0
-        cum_dv[0] = 0.0
+        v0 = 0.0
+        v1 = 0.0
+        v2 = 0.0
+        v3 = 0.0
+        for q in range(4):
+            cum[q, 0] = 0.0
         for k in range(nb):
-            dr = 0.0
-            di = 0.0
-            er = 0.0
-            ei = 0.0
+            m0r = 0.0
+            m0i = 0.0
+            m1r = 0.0
+            m1i = 0.0
+            m2r = 0.0
+            m2i = 0.0
+            m3r = 0.0
+            m3i = 0.0
             for j in range(bsz):
                 a = c_re[k, j]
                 b = c_im[k, j]
                 pr = a * s_re[j] - b * s_im[j]
                 pi = a * s_im[j] + b * s_re[j]
-                dr += pr
-                di += pi
-                er += j * pr
-                ei += j * pi
-            # Σ_block c w^ν = base·D and Σ_block ν c w^ν = base·(ν₀ D + E)
-            nu0 = k * bsz + 1.0
-            v += br * dr - bi * di
-            dv -= omega1 * (br * (nu0 * di + ei) + bi * (nu0 * dr + er))
-            cum_v[k + 1] = v
-            cum_dv[k + 1] = dv
+                m0r += pr
+                m0i += pi
+                m1r += jw[1, j] * pr
+                m1i += jw[1, j] * pi
+                m2r += jw[2, j] * pr
+                m2i += jw[2, j] * pi
+                m3r += jw[3, j] * pr
+                m3i += jw[3, j] * pi
+            # Σ_block ν^q c w^j = Σ_r C(q, r) ν₀^{q−r} M_r
+            n0 = k * bsz + 1.0
+            n0s = n0 * n0
+            t1r = n0 * m0r + m1r
+            t1i = n0 * m0i + m1i
+            t2r = n0s * m0r + 2.0 * n0 * m1r + m2r
+            t2i = n0s * m0i + 2.0 * n0 * m1i + m2i
+            t3r = n0s * n0 * m0r + 3.0 * n0s * m1r + 3.0 * n0 * m2r + m3r
+            t3i = n0s * n0 * m0i + 3.0 * n0s * m1i + 3.0 * n0 * m2i + m3i
+            # times the block's w^{kB} and (iω₁)^q, real part
+            v0 += br * m0r - bi * m0i
+            v1 -= omega1 * (br * t1i + bi * t1r)
+            v2 -= w2 * (br * t2r - bi * t2i)
+            v3 += w3 * (br * t3i + bi * t3r)
+            cum[0, k + 1] = v0
+            cum[1, k + 1] = v1
+            cum[2, k + 1] = v2
+            cum[3, k + 1] = v3
             br, bi = br * step_r - bi * step_i, br * step_i + bi * step_r
-        gap += v
-        rate += dv
-    return gap, rate
+        gap += v0
+        rate += v1
+        acc += v2
+        jerk += v3
+    return gap, rate, acc, jerk
 
 
-@numba.njit(cache=True, nogil=True)
-def _rod_bounds(c_re, c_im, omega, amp_high, curv_low):
-    """Per cut k: amp_high[k] = Σ_{blocks ≥ k} |c| (bounds |V_high|) and curv_low[k] =
-    Σ_{blocks < k} |c| ω² (bounds |V̈_low|); the total amplitude is amp_high[0]."""
+@numba.njit(cache=True, nogil=True, fastmath=_FASTMATH)
+def _rod_bounds(c_re, c_im, omega, amp_high, quartic_low):
+    """Per cut k: amp_high[k] = Σ_{blocks ≥ k} |c| (bounds |V_high|) and quartic_low[k] =
+    Σ_{blocks < k} |c| ω⁴ (bounds |V_low⁗|); the total amplitude is amp_high[0]."""
     nb, bsz = c_re.shape
-    amp = np.empty(nb)
-    curv = 0.0
-    curv_low[0] = 0.0
+    quartic_low[0] = 0.0
+    amp_high[nb] = 0.0
     for k in range(nb):
         a_k = 0.0
         m_k = 0.0
         for j in range(bsz):
-            size = math.sqrt(c_re[k, j] ** 2 + c_im[k, j] ** 2)
+            size = math.sqrt(c_re[k, j] * c_re[k, j] + c_im[k, j] * c_im[k, j])
+            w2 = omega[k, j] * omega[k, j]
             a_k += size
-            m_k += size * omega[k, j] * omega[k, j]
-        amp[k] = a_k
-        curv += m_k
-        curv_low[k + 1] = curv
-    amp_high[nb] = 0.0
+            m_k += size * w2 * w2
+        amp_high[k] = a_k  # block sums for now
+        quartic_low[k + 1] = quartic_low[k] + m_k
     for k in range(nb - 1, -1, -1):
-        amp_high[k] = amp_high[k + 1] + amp[k]
+        amp_high[k] += amp_high[k + 1]
 
 
-@numba.njit(cache=True, nogil=True)
-def _kick_rod(c_re, c_im, omega, mass, omega1, t, big_c):
-    """Δc_ν = −2iC/(m ω_ν) w(t)^{−ν} (from Δp_ν = C u⁰_ν μ, eq. 4.14, and |u⁰|² = 2)."""
+@numba.njit(cache=True, nogil=True, fastmath=_FASTMATH)
+def _kick_rod(c_re, c_im, omega, mass, omega1, t, big_c, work):
+    """Δc_ν = −2iC/(m ω_ν) w(t)^{−ν} (from Δp_ν = C u⁰_ν μ, eq. 4.14, and |u⁰|² = 2).
+
+    The powers w^{kB+j+1} = w^{kB} · w^{j+1} as in :func:`_evaluate`; padded modes (ω = 0)
+    stay zero.
+    """
     nb, bsz = c_re.shape
+    s_re, s_im = work.s_re, work.s_im
     theta = omega1 * t
-    wr = math.cos(theta)
-    wi = math.sin(theta)
-    step_r = math.cos(bsz * theta)
-    step_i = math.sin(bsz * theta)
-    br = wr  # w^{kB+1}
-    bi = wi
+    s_re[0] = math.cos(theta)
+    s_im[0] = math.sin(theta)
+    m = 1
+    while m < bsz:
+        wr = s_re[m - 1]
+        wi = s_im[m - 1]
+        for j in range(m):
+            s_re[m + j] = s_re[j] * wr - s_im[j] * wi
+            s_im[m + j] = s_re[j] * wi + s_im[j] * wr
+        m *= 2
+    step_r = s_re[bsz - 1]
+    step_i = s_im[bsz - 1]
+    br = 1.0
+    bi = 0.0
     f = 2.0 * big_c / mass
     for k in range(nb):
-        pr = br
-        pi = bi
         for j in range(bsz):
+            pr = br * s_re[j] - bi * s_im[j]  # w^ν
+            pi = br * s_im[j] + bi * s_re[j]
             w_nu = omega[k, j]
-            if w_nu > 0.0:  # padded modes stay zero
-                # −i f/ω · conj(p) = (−f/ω)(pi + i pr)
-                g = -f / w_nu
-                c_re[k, j] += g * pi
-                c_im[k, j] += g * pr
-            pr, pi = pr * wr - pi * wi, pr * wi + pi * wr
+            # −i f/ω · conj(w^ν) = (−f/ω)(pi + i pr); ω = 0 (padding) adds nothing
+            g = -f / w_nu if w_nu > 0.0 else 0.0
+            c_re[k, j] += g * pi
+            c_im[k, j] += g * pr
         br, bi = br * step_r - bi * step_i, br * step_i + bi * step_r
 
 
@@ -305,53 +347,171 @@ class _Work(NamedTuple):
 
     s_re: np.ndarray
     s_im: np.ndarray
-    cum_v1: np.ndarray
-    cum_dv1: np.ndarray
-    cum_v2: np.ndarray
-    cum_dv2: np.ndarray
+    #: j^q, q = 0 … 3, j = 0 … BLOCK − 1: the moments of :func:`_evaluate`.
+    weights: np.ndarray
+    #: Partial sums of V^(q) over blocks, shape (4, n_blocks + 1), per rod.
+    cum1: np.ndarray
+    cum2: np.ndarray
     amp1: np.ndarray
-    curv1: np.ndarray
+    quartic1: np.ndarray
     amp2: np.ndarray
-    curv2: np.ndarray
+    quartic2: np.ndarray
+
+
+@numba.njit(cache=True, nogil=True)
+def _new_work(nb):
+    weights = np.empty((4, _BLOCK))
+    for j in range(_BLOCK):
+        weights[0, j] = 1.0
+        weights[1, j] = j
+        weights[2, j] = j * j
+        weights[3, j] = j * j * j
+    return _Work(np.empty(_BLOCK), np.empty(_BLOCK), weights, np.zeros((4, nb + 1)),
+                 np.zeros((4, nb + 1)), np.zeros(nb + 1), np.zeros(nb + 1), np.zeros(nb + 1),
+                 np.zeros(nb + 1))  # fmt: skip
+
+
+@numba.njit(cache=True, nogil=True)
+def _quartic(s, c0, c1, c2, c3, c4):
+    return c0 + s * (c1 + s * (c2 + s * (c3 + s * c4)))
+
+
+@numba.njit(cache=True, nogil=True)
+def _past_root(c0, c1, c2, c3, c4):
+    """A point past the first positive root of q = c0 + c1 s + … + c4 s⁴ (c0 > 0;
+    c2, c3, c4 ≤ 0, not all zero): the root of the quadratic part, which bounds q from
+    above, or else a point where the leading negative term alone exceeds 2 c0 and 2 c1 s."""
+    if c2 < 0.0:
+        return (c1 + math.sqrt(c1 * c1 - 4.0 * c2 * c0)) / (-2.0 * c2)
+    if c1 < 0.0:  # the tangent at 0, above a concave q
+        return -c0 / c1
+    if c3 < 0.0:
+        return (2.0 * c0 / -c3) ** (1.0 / 3.0) + math.sqrt(2.0 * c1 / -c3)
+    return (2.0 * c0 / -c4) ** 0.25 + (2.0 * c1 / -c4) ** (1.0 / 3.0)
+
+
+@numba.njit(cache=True, nogil=True)
+def _concave_root(c0, c1, c2, c3, c4, lo, guess):
+    """A step s ≥ lo with q ≥ 0 on [0, s], within 5 % below the first root of the
+    concave q = c0 + c1 s + … + c4 s⁴ (c0 > 0; c2, c3, c4 ≤ 0, not all zero; q(lo) ≥ 0);
+    ``guess``, if > lo, is tried first.
+
+    For a concave q with q(0) > 0, any s with q(s) ≥ 0 is certified (q ≥ 0 on [0, s])
+    and any s with q(s) < 0 lies past the root, so every trial point narrows a bracket:
+    the guess, the tangent from the lower end (past the root), Newton from the upper
+    end (stays past it), the chord (below q, so before it), and a bisection when the
+    bracket did not halve.
+    """
+    hi = np.inf
+    q_hi = -np.inf
+    if guess > lo:
+        q_g = _quartic(guess, c0, c1, c2, c3, c4)
+        if q_g >= 0.0:
+            lo = guess
+        else:
+            hi = guess
+            q_hi = q_g
+    q_lo = _quartic(lo, c0, c1, c2, c3, c4)
+    slope = c1 + lo * (2.0 * c2 + lo * (3.0 * c3 + lo * 4.0 * c4))
+    if slope < 0.0 and lo - q_lo / slope < hi:
+        hi = lo - q_lo / slope
+        q_hi = _quartic(hi, c0, c1, c2, c3, c4)
+    if hi == np.inf:
+        hi = _past_root(c0, c1, c2, c3, c4)
+        q_hi = _quartic(hi, c0, c1, c2, c3, c4)
+    if not hi > lo:
+        return lo
+    width = hi - lo
+    for _ in range(60):
+        if q_hi >= 0.0:  # hi is the root to rounding
+            return hi
+        if hi - lo <= 0.05 * hi:
+            break
+        slope = c1 + hi * (2.0 * c2 + hi * (3.0 * c3 + hi * 4.0 * c4))
+        if slope < 0.0:
+            s = hi - q_hi / slope
+            if lo < s < hi:
+                hi = s
+                q_hi = _quartic(hi, c0, c1, c2, c3, c4)
+                if q_hi >= 0.0:
+                    return hi
+        for trial in range(2):
+            if trial == 0:
+                s = lo + q_lo * (hi - lo) / (q_lo - q_hi)
+            elif hi - lo > 0.5 * width:
+                s = 0.5 * (lo + hi)
+            else:
+                break
+            q_s = _quartic(s, c0, c1, c2, c3, c4)
+            if q_s >= 0.0:
+                lo = s
+                q_lo = q_s
+            else:
+                hi = s
+                q_hi = q_s
+        width = hi - lo
+    return lo
+
+
+@numba.njit(cache=True, nogil=True)
+def _certified_step(separation, vel, work, nb, guess):
+    """The longest step over which some split of the modes certifies r > 0.
+
+    For the cut k, the modes below it obey |V_<k⁗| ≤ B_<k = Σ_{<k}|c|ω⁴ and those above
+    |V_≥k| ≤ A_≥k, so with the exact derivatives of V_<k at t and only the negative ones
+    of second and third order kept,
+
+        r(t + s) ≥ q_k(s) = R + V_<k − A_≥k + (Ṙ + V̇_<k) s + min(V̈_<k, 0) s²/2
+                            + min(V⃛_<k, 0) s³/6 − B_<k s⁴/24:
+
+    a concave quartic, positive from 0 to its first root (module docstring). A cut
+    can only lengthen the best step s* so far if q_k(s*) > 0; it is tried only if it
+    lengthens it by 5 % at least.
+    """
+    cum1, cum2 = work.cum1, work.cum2
+    best = 0.0
+    for k in range(nb, -1, -1):  # the full Taylor bound first: it wins most steps
+        margin = separation + cum1[0, k] + cum2[0, k] - work.amp1[k] - work.amp2[k]
+        if margin < 0.0:
+            continue
+        c1 = vel + cum1[1, k] + cum2[1, k]
+        c4 = -(work.quartic1[k] + work.quartic2[k]) / 24.0
+        if c4 == 0.0:  # no modes below the cut: the amplitude bound, linear in s
+            if c1 >= 0.0:
+                return np.inf
+            step = margin / -c1
+        else:
+            c2 = min(cum1[2, k] + cum2[2, k], 0.0) / 2.0
+            c3 = min(cum1[3, k] + cum2[3, k], 0.0) / 6.0
+            if margin > 0.0:
+                if _quartic(1.05 * best, margin, c1, c2, c3, c4) <= 0.0:
+                    continue
+                step = _concave_root(margin, c1, c2, c3, c4, 1.05 * best, guess)
+            elif c1 > 0.0:  # r = 0 just after a δ-collision: q(s)/s, a concave cubic
+                if _quartic(1.05 * best, c1, c2, c3, c4, 0.0) <= 0.0:
+                    continue
+                step = _concave_root(c1, c2, c3, c4, 0.0, 1.05 * best, guess)
+            else:
+                continue
+        if step > best:
+            best = step
+    return best
 
 
 @numba.njit(cache=True, nogil=True)
 def _search(t, t_end, sep0, vel, t0, c1r, c1i, c2r, c2i, modes, work, tolerance, counters):
-    """The first contact in [t, t_end) by certified steps: (time, ṙ there), (t_end, inf)
-    if none, (t, nan) at the evaluation limit.
-
-    Each step is the longest over which r > 0 is certified by some split of the modes at
-    a block boundary k: the modes below it obey |V̈_<k| ≤ curv_<k, those above
-    |V_≥k| ≤ amp_≥k, so r(t + s) ≥ R + V_<k(t) − amp_≥k + (Ṙ + V̇_<k(t)) s − curv_<k s²/2
-    (module docstring).
-    """
+    """The first contact in [t, t_end) by certified steps (:func:`_certified_step`):
+    (time, ṙ there), (t_end, inf) if none, (t, nan) at the evaluation limit."""
     nb = c1r.shape[0]
-    cum_v1, cum_dv1, cum_v2, cum_dv2 = work.cum_v1, work.cum_dv1, work.cum_v2, work.cum_dv2
-    amp1, curv1, amp2, curv2 = work.amp1, work.curv1, work.amp2, work.curv2
+    best = 0.0
     while True:
-        gap, rate = _evaluate(t, sep0, vel, t0, c1r, c1i, c2r, c2i, modes, work)
+        gap, rate, _, _ = _evaluate(t, sep0, vel, t0, c1r, c1i, c2r, c2i, modes, work)
         counters[0] += 1
         if gap <= tolerance and rate < 0.0:
             return t, rate
         if counters[0] > _MAX_EVALUATIONS:
             return t, np.nan
-        separation = sep0 + vel * (t - t0)
-        best = 0.0
-        for k in range(nb + 1):
-            margin = separation + cum_v1[k] + cum_v2[k] - amp1[k] - amp2[k]
-            if margin < 0.0:
-                continue
-            slope = vel + cum_dv1[k] + cum_dv2[k]
-            curvature = curv1[k] + curv2[k]
-            if curvature > 0.0:
-                root = math.sqrt(max(slope * slope + 2.0 * curvature * margin, 0.0))
-                step = (slope + root) / curvature
-            elif slope >= 0.0:
-                step = np.inf
-            else:
-                step = margin / -slope
-            if step > best:
-                best = step
+        best = _certified_step(sep0 + vel * (t - t0), vel, work, nb, best)  # warm start
         if best == np.inf or t + best >= t_end:
             return t_end, np.inf
         if best <= 0.0:  # a grazing touch, r = ṙ = 0 to rounding: move on by a hair
@@ -372,14 +532,14 @@ def _fixed_search(t, sep0, vel, t0, c1r, c1i, c2r, c2i, modes, work, tolerance, 
         separation = sep0 + vel * (t - t0)
         if vel > 0.0 and separation >= work.amp1[0] + work.amp2[0]:
             return t, np.inf  # separated forever
-        gap_b, _ = _evaluate(t + fixed_step, sep0, vel, t0, c1r, c1i, c2r, c2i, modes, work)
+        gap_b, _, _, _ = _evaluate(t + fixed_step, sep0, vel, t0, c1r, c1i, c2r, c2i, modes, work)
         counters[0] += 1
         if gap_b < 0.0:
             lo = t
             hi = t + fixed_step
             for _ in range(200):
                 mid = 0.5 * (lo + hi)
-                g_mid, _ = _evaluate(mid, sep0, vel, t0, c1r, c1i, c2r, c2i, modes, work)
+                g_mid, _, _, _ = _evaluate(mid, sep0, vel, t0, c1r, c1i, c2r, c2i, modes, work)
                 counters[0] += 1
                 if g_mid < 0.0:
                     hi = mid
@@ -387,7 +547,7 @@ def _fixed_search(t, sep0, vel, t0, c1r, c1i, c2r, c2i, modes, work, tolerance, 
                     lo = mid
                 if hi - lo <= 1e-15 * max(1.0, abs(hi)):
                     break
-            _, rate = _evaluate(lo, sep0, vel, t0, c1r, c1i, c2r, c2i, modes, work)
+            _, rate, _, _ = _evaluate(lo, sep0, vel, t0, c1r, c1i, c2r, c2i, modes, work)
             counters[0] += 1
             return lo, rate
         if count_missed:  # what the fixed step did not see: a contact inside this step
@@ -407,12 +567,10 @@ def _collide(c1r, c1i, c2r, c2i, modes, search, fixed_step, count_missed, tolera
     contacts]. ``history`` (m, 3): time, C and Ṙ after each of the first m δ-collisions.
     """
     nb = c1r.shape[0]
-    work = _Work(np.empty(_BLOCK), np.empty(_BLOCK), np.zeros(nb + 1), np.zeros(nb + 1),
-                 np.zeros(nb + 1), np.zeros(nb + 1), np.zeros(nb + 1), np.zeros(nb + 1),
-                 np.zeros(nb + 1), np.zeros(nb + 1))  # fmt: skip
+    work = _new_work(nb)
     counters = np.zeros(2, dtype=np.int64)
-    _rod_bounds(c1r, c1i, modes.omega_short, work.amp1, work.curv1)
-    _rod_bounds(c2r, c2i, modes.omega_long, work.amp2, work.curv2)
+    _rod_bounds(c1r, c1i, modes.omega_short, work.amp1, work.quartic1)
+    _rod_bounds(c2r, c2i, modes.omega_long, work.amp2, work.quartic2)
     # Start where no contact can yet have happened: R − (l₁ + l₂)/2 = Σ|c| (the rods
     # come from far away, and their thermal modes are stationary, so this is any time).
     sep0 = work.amp1[0] + work.amp2[0]
@@ -440,11 +598,11 @@ def _collide(c1r, c1i, c2r, c2i, modes, search, fixed_step, count_missed, tolera
         # The δ-collision (4.1), (4.14), (4.19) at t_c.
         big_c = -2.0 * rate / (1.0 + modes.mu_d)
         _kick_rod(c1r, c1i, modes.omega_short, modes.mass_short, modes.fundamental_short, t_c,
-                  big_c)  # fmt: skip
+                  big_c, work)  # fmt: skip
         _kick_rod(c2r, c2i, modes.omega_long, modes.mass_long, modes.fundamental_long, t_c,
-                  big_c)  # fmt: skip
-        _rod_bounds(c1r, c1i, modes.omega_short, work.amp1, work.curv1)
-        _rod_bounds(c2r, c2i, modes.omega_long, work.amp2, work.curv2)
+                  big_c, work)  # fmt: skip
+        _rod_bounds(c1r, c1i, modes.omega_short, work.amp1, work.quartic1)
+        _rod_bounds(c2r, c2i, modes.omega_long, work.amp2, work.quartic2)
         sep0 = sep0 + vel * (t_c - t0)
         t0 = t_c
         t = t_c
