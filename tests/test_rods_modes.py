@@ -192,3 +192,29 @@ def test_conjecture_statistics_on_known_laws():
                            coords={"n_modes": n})  # fmt: skip
     rate = convergence_rate(synthetic)[0]
     assert rate[0, 0] == pytest.approx(0.5, abs=1e-9)
+
+
+def test_certified_root_of_the_concave_quartic_bound():
+    """The step of the quartic bound is certified (q ≥ 0 on [0, s]) and within 5 % of the
+    first root, for random concave quartics (numpy.roots the reference), and also for
+    the cubic q(s)/s used right after a δ-collision."""
+    from restitution.rods.modes import _concave_root
+
+    rng = np.random.default_rng(7)
+    for _ in range(300):
+        c0 = 10 ** rng.uniform(-12, 0)
+        c1 = rng.normal() * 10 ** rng.uniform(-3, 1)
+        c2, c3 = (-(10 ** rng.uniform(-2, 4)) * (rng.random() < 0.7) for _ in range(2))
+        cubic = rng.random() < 0.2
+        c4 = 0.0 if cubic else -(10 ** rng.uniform(2, 10))
+        if cubic and c3 == 0.0:
+            c3 = -1e3
+        coeffs = [c4, c3, c2, c1, c0]
+        roots = np.roots(coeffs[1:] if cubic else coeffs)
+        real = roots[(abs(roots.imag) < 1e-9 * abs(roots)) & (roots.real > 0)].real
+        first = real.min()
+        guess = first * rng.uniform(0.0, 3.0)  # the previous step, before or past the root
+        s = _concave_root(c0, c1, c2, c3, c4, 0.0, guess)
+        grid = np.linspace(0.0, s, 2001)
+        assert np.all(np.polyval(coeffs, grid) >= -1e-12 * c0)
+        assert 0.95 * first * (1 - 1e-9) <= s <= first * (1 + 1e-9)
