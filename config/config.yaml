@@ -103,3 +103,11 @@ spheres:
     omega_max: [15.0, 20.0, 25.0]   # mode sets Omega_omega_max, units c_t/R
     radius_ratio: 2.0               # R2/R1 of the unequal pair (lowest mode's period)
   fig_5_1: {n: 5, m: 2, l: 1, amplitude: 0.15}   # the mode shown, amplitude in units of R
+  # Head-on collisions of identical unit spheres (units of 5.4-5.6), one job each;
+  # v the approach speed, the mode set Omega_omega_max(,n_max) of (5.3), seed of the
+  # initial noise (rms noise, a length) that breaks the symmetry.
+  collisions:
+    harmonic:      {v: 0.01, omega_max: 25.0, n_max: 10, noise: 1.0e-7, seed: 1}    # Figs. 5.3-5.5
+    harmonic_slow: {v: 0.001, omega_max: 25.0, n_max: 10, noise: 1.0e-7, seed: 1}   # Fig. 5.5
+    closest:       {v: 0.01, omega_max: 20.0, n_max: null, noise: 1.0e-7, seed: 1}  # Fig. 5.6
+  fig_5_6: {exaggeration: 20.0}   # radial displacement drawn this many times larger

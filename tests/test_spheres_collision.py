@@ -237,3 +237,54 @@ def test_thesis_units_of_unequal_spheres():
 def test_bad_input_is_refused(kwargs, match):
     with pytest.raises(ValueError, match=match):
         collide(**kwargs)
+
+
+def test_timeline_rebuilds_the_motion_between_delta_collisions(oblique):
+    """`timeline` agrees with the independent free evolution `_state` at times between
+    δ-collisions, keeps the total energy to 1e-12 and equals the record at its δ-collisions."""
+    from restitution.spheres import timeline
+
+    times = np.sort(np.random.default_rng(5).uniform(0, 1.5 * oblique.time.values[-1], 40))
+    tl = timeline(oblique, times)
+    for j, t in enumerate(times):
+        centres = [_state(oblique, t, i)[1] for i in range(2)]
+        assert tl.distance.values[j] == pytest.approx(np.linalg.norm(centres[1] - centres[0]),
+                                                      rel=1e-13)  # fmt: skip
+        q_t, _, _ = _state(oblique, t, 0)
+        potential = 0.5 * np.sum((oblique.omega_1.values * q_t) ** 2)
+        assert tl.energy.sel(sphere=1, part="vibration_potential").values[j] == pytest.approx(
+            potential, rel=1e-10, abs=1e-20
+        )
+    full = timeline(oblique)
+    total = full.energy.sum(("sphere", "part")).values
+    assert np.ptp(total) <= 1e-12 * total.mean()
+    at = np.searchsorted(full.time.values, oblique.time.values)
+    np.testing.assert_allclose(full.energy.values[at], oblique.energy.values, rtol=1e-12,
+                               atol=1e-22)  # fmt: skip
+
+
+def test_few_modes_at_low_velocity_are_harmonic():
+    """Ch. 4.6, Fig. 5.4 (the thesis' set Ω₂₅,₁₀, v = 0.01): the contact stays at one
+    point on the line of centres, and E_tot − E_kin (taken halfway between δ-collisions,
+    where it is constant) follows a δ^a law with a within 0.15 of the harmonic 2, far
+    from Hertz' 5/2: a fit by δ² leaves less than half the rms residual of one by
+    δ^{5/2}."""
+    from scipy.optimize import minimize_scalar
+
+    from restitution.spheres import timeline
+
+    record = collide(0.01, omega_max=25.0, n_max=10, seed=1)
+    lateral = np.hypot(record.point.values[:, 1], record.point.values[:, 2])
+    assert lateral.max() < 1e-3
+    times = record.time.values
+    tl = timeline(record, 0.5 * (times[1:] + times[:-1]))
+    inside = tl.overlap.values > 0
+    delta, potential = tl.overlap.values[inside], tl.potential.values[inside]
+
+    def residual(a):
+        x = delta**a
+        return np.sqrt(np.mean((potential - (x @ potential) / (x @ x) * x) ** 2))
+
+    best = minimize_scalar(residual, bounds=(1.0, 3.0), method="bounded").x
+    assert best == pytest.approx(2.0, abs=0.15)
+    assert residual(2.0) < 0.5 * residual(2.5)

@@ -62,3 +62,8 @@ spheres:
   sigma: 0.3333333333333333
   modes: {omega_max: [6.0, 10.0], radius_ratio: 2.0}
   fig_5_1: {n: 5, m: 2, l: 1, amplitude: 0.15}
+  collisions:
+    harmonic:      {v: 0.01, omega_max: 8.0, n_max: 4, noise: 1.0e-7, seed: 1}
+    harmonic_slow: {v: 0.001, omega_max: 8.0, n_max: 4, noise: 1.0e-7, seed: 1}
+    closest:       {v: 0.01, omega_max: 8.0, n_max: null, noise: 1.0e-7, seed: 1}
+  fig_5_6: {exaggeration: 20.0}

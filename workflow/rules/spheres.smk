@@ -30,3 +30,61 @@ rule fig_5_1:
 
 
 register_targets(figure_pair("fig_5_1") + [f"{RESULTS}/spheres/modes.nc"])
+
+
+# --------------------------------------------------------------------------------------
+# Ch. 5.2-5.3.1: head-on collisions as sequences of δ-collisions (Figs. 5.3-5.6)
+# --------------------------------------------------------------------------------------
+
+SPHERE_SCENES = config["spheres"]["collisions"]
+
+
+rule spheres_collision:
+    """One collision of two identical unit spheres (restitution.spheres.collide)."""
+    output:
+        f"{RESULTS}/spheres/collision_{{scene}}.nc",
+    log:
+        f"{RESULTS}/logs/spheres_collision_{{scene}}.log",
+    wildcard_constraints:
+        scene="|".join(SPHERE_SCENES),
+    params:
+        scene=lambda wc: SPHERE_SCENES[wc.scene],
+    threads: 1  # the simulator is serial
+    resources:
+        mem_mb=2000,
+        runtime=60,
+    script:
+        "../scripts/spheres_collision.py"
+
+
+SPHERES_FIGURE_INPUT = {
+    "fig_5_3": ["harmonic"],
+    "fig_5_4": ["harmonic"],
+    "fig_5_5": ["harmonic", "harmonic_slow"],
+    "fig_5_6": ["closest"],
+}
+
+
+rule spheres_figure:
+    input:
+        lambda wc: [f"{RESULTS}/spheres/collision_{s}.nc" for s in SPHERES_FIGURE_INPUT[wc.figure]],
+    output:
+        report(
+            f"{RESULTS}/figures/{{figure}}.png",
+            caption="../report/spheres_figures.rst",
+            category="Ch. 5",
+            subcategory="{figure}",
+        ),
+        f"{RESULTS}/figures/{{figure}}.pdf",
+    log:
+        f"{RESULTS}/logs/{{figure}}.log",
+    wildcard_constraints:
+        figure="|".join(SPHERES_FIGURE_INPUT),
+    threads: 1
+    script:
+        "../scripts/fig_spheres.py"
+
+
+register_targets(
+    [f"{RESULTS}/figures/{f}.{ext}" for f in SPHERES_FIGURE_INPUT for ext in ("png", "pdf")]
+)

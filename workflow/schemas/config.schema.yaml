@@ -334,7 +334,7 @@ properties:
     type: object
     description: "Ch. 5: elastic spheres with Lamb's vibrational modes (restitution.spheres)."
     additionalProperties: false
-    required: [sigma, modes, fig_5_1]
+    required: [sigma, modes, fig_5_1, collisions, fig_5_6]
     properties:
       sigma:
         type: number
@@ -369,7 +369,34 @@ properties:
             type: number
             exclusiveMinimum: 0
             description: Mode amplitude drawn, in units of the radius (exaggerated).
+      collisions:
+        type: object
+        description: >
+          Head-on collisions of identical unit spheres (restitution.spheres.collide), one
+          job each; the figures use the scenes harmonic (Figs. 5.3-5.5), harmonic_slow
+          (Fig. 5.5) and closest (Fig. 5.6).
+        required: [harmonic, harmonic_slow, closest]
+        additionalProperties: {$ref: "#/$defs/sphere_collision"}
+      fig_5_6:
+        type: object
+        additionalProperties: false
+        required: [exaggeration]
+        properties:
+          exaggeration:
+            type: number
+            exclusiveMinimum: 0
+            description: Factor by which Fig. 5.6 draws the radial displacement.
 $defs:
+  sphere_collision:
+    type: object
+    additionalProperties: false
+    required: [v, omega_max, n_max, noise, seed]
+    properties:
+      v: {type: number, exclusiveMinimum: 0, description: "Approach speed (units c_t of the spheres' material)."}
+      omega_max: {type: number, minimum: 0, description: "omega_max of the mode set (5.3), units c_t/R; 0: rigid."}
+      n_max: {type: [integer, "null"], minimum: 0, description: "n_max of Omega_omega_max,n_max; null: none."}
+      noise: {type: number, minimum: 0, description: "RMS initial mode coordinate (a length) that breaks the symmetry."}
+      seed: {type: integer, minimum: 0, description: Seed of that noise.}
   gas_run:
     type: object
     additionalProperties: false

@@ -10,5 +10,16 @@ References
 from .collision import collide, thesis_units
 from .lamb_modes import lamb_spectrum, radial_functions
 from .surface import ModeSet, mode_set
+from .timeline import closest_approach, surface_at, timeline
 
-__all__ = ["ModeSet", "collide", "lamb_spectrum", "mode_set", "radial_functions", "thesis_units"]
+__all__ = [
+    "ModeSet",
+    "closest_approach",
+    "collide",
+    "lamb_spectrum",
+    "mode_set",
+    "radial_functions",
+    "surface_at",
+    "thesis_units",
+    "timeline",
+]

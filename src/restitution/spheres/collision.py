@@ -219,7 +219,7 @@ def _check_pair(name, value):
 def collide(v, *, b=0.0, radii=(1.0, 1.0), masses=(1.0, 1.0), c_t=(1.0, 1.0),
             sigma=(1 / 3, 1 / 3), omega_max=15.0, n_max=None, noise=1e-7, seed=0,
             search="bounded", fixed_step=0.1, tolerance=1e-11, start_gap=1e-3,
-            max_steps=10**6):  # fmt: skip
+            max_steps=10**6, progress=None):  # fmt: skip
     """Simulate one collision of two elastic spheres as δ-collisions (thesis ch. 5.2).
 
     Parameters
@@ -246,6 +246,10 @@ def collide(v, *, b=0.0, radii=(1.0, 1.0), masses=(1.0, 1.0), c_t=(1.0, 1.0),
         A contact is declared when 0 ≤ G ≤ ``tolerance`` (a length).
     start_gap : float
         Gap between the undeformed surfaces at t = 0.
+    max_steps : int
+        Steps of the contact search before the collision is given up (RuntimeError).
+    progress : callable, optional
+        Called as ``progress(steps, t, n_contacts, gap)`` every 500 steps (for logs).
 
     Returns
     -------
@@ -321,6 +325,8 @@ def collide(v, *, b=0.0, radii=(1.0, 1.0), masses=(1.0, 1.0), c_t=(1.0, 1.0),
     minima = np.zeros((1, 3))
     while steps < max_steps:
         steps += 1
+        if progress is not None and steps % 500 == 0:
+            progress(steps, t, len(rows), float(minima[0, 0]))
         minima, world, c1, c2 = _gap_search(pair, t, minima[:, 1:], spheres)
         if minima[0, 0] < -tolerance:  # landed in an overlap: back to the first zero
             overshoots += 1
@@ -633,9 +639,16 @@ def _dataset(rows, initial, spheres, attrs):
             data[f"{index}_{i}"] = (
                 mode,
                 getattr(sphere.modes, index),
-                {"long_name": f"mode index {index}"},
+                {"long_name": f"mode index {index}", "units": "1"},
             )
     parts = ["translation", "rotation", "vibration_kinetic", "vibration_potential"]
-    coords = {"sphere": [1, 2], "side": ["before", "after"], "xyz": ["x", "y", "z"],
-              "body": ["x", "y", "z"], "part": parts}  # fmt: skip
+    label = {"units": "1"}
+    coords = {
+        "sphere": ("sphere", [1, 2], label | {"long_name": "sphere (1: the one at the origin)"}),
+        "side": ("side", ["before", "after"], label | {"long_name": "before or after the "
+                 "δ-collision"}),
+        "xyz": ("xyz", ["x", "y", "z"], label | {"long_name": "world axis"}),
+        "body": ("body", ["x", "y", "z"], label | {"long_name": "body axis"}),
+        "part": ("part", parts, label | {"long_name": "part of the energy"}),
+    }  # fmt: skip
     return xr.Dataset(data, coords=coords, attrs=attrs)

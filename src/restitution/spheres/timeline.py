@@ -1,0 +1,160 @@
+"""The motion between δ-collisions, rebuilt from a collision's record (thesis ch. 5.2).
+
+:func:`~restitution.spheres.collide` stores the full state after every δ-collision.
+Between δ-collisions the motion is free (the zeroth order (4.32)): centres move on
+straight lines, frames rotate rigidly and every mode is a harmonic oscillator. So the
+state at any time follows from the last δ-collision before it, exactly, without
+re-running the collision. :func:`timeline` does this on a time grid; :func:`surface_at`
+gives one sphere's deformed surface at a time.
+
+References
+----------
+.. [1] T. Aspelmeier, *Microscopic models of energy dissipation by internal degrees
+   of freedom in particle collisions*, Dissertation, Georg-August-Universität
+   Göttingen (2000).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import xarray as xr
+
+from .collision import _rotation
+from .surface import mode_set
+
+__all__ = ["closest_approach", "surface_at", "timeline"]
+
+
+def _segments(record, times):
+    """Index of the last δ-collision at or before each time (−1: before the first)."""
+    return np.searchsorted(record.time.values, times, side="right") - 1
+
+
+def _state(record, sphere, times):
+    """Centre, velocity, spin, frame reference, modes (q, p) and reference time per time."""
+    i = sphere - 1
+    seg = _segments(record, times)
+    after = seg >= 0
+    k = np.where(after, seg, 0)
+    t_ref = np.where(after, record.time.values[k], 0.0)
+
+    def pick(name):
+        if name in ("q", "p"):
+            start = record[f"initial_{name}{sphere}"].values
+            later = record[f"{name}{sphere}"].values[k] if record.sizes["contact"] else start
+        else:
+            start = record[f"initial_{name}"].sel(sphere=sphere).values
+            later = record[name].values[k, i] if record.sizes["contact"] else start
+        return np.where(after.reshape(-1, *([1] * start.ndim)), later, start[None])
+
+    return (pick("centre"), pick("centre_velocity"), pick("spin"), pick("frame"), pick("q"),
+            pick("p"), t_ref)  # fmt: skip
+
+
+def _free_modes(q, p, mass, omega, dt):
+    """Free oscillators: q(t), q̇(t) from q, p = M q̇ at dt earlier (per row)."""
+    w = np.where(omega > 0, omega, 1.0)
+    c, s = np.cos(omega * dt[:, None]), np.sin(omega * dt[:, None])
+    return q * c + p / (mass * w) * s, -q * w * s + p / mass * c
+
+
+def timeline(record, times=None, *, points_per_contact=8):
+    """The state of both spheres on a time grid, from a record of :func:`collide`.
+
+    Parameters
+    ----------
+    record : xarray.Dataset
+        The output of :func:`~restitution.spheres.collide`.
+    times : array_like, optional
+        Times (units of the record). Default: from 0 to twice the last δ-collision's
+        time, ``points_per_contact`` points per δ-collision and every δ-collision's
+        time itself (so the steps of the velocity are resolved).
+
+    Returns
+    -------
+    xarray.Dataset
+        Over ``time``: ``distance`` |R|, ``overlap`` δ = R₁ + R₂ − |R| (negative apart),
+        ``velocity`` (relative centre velocity along the initial line of centres) and
+        ``energy`` (sphere, part: translation, rotation, vibration_kinetic,
+        vibration_potential), with ``potential`` = E_tot − E_kin, the energy missing from
+        the centres' kinetic energy (the thesis' "potential" energy, Fig. 5.4).
+    """
+    contact_times = record.time.values
+    if times is None:
+        end = 2.0 * contact_times[-1] if contact_times.size else 1.0
+        grid = np.linspace(0.0, end, max(2, points_per_contact * max(contact_times.size, 64)))
+        times = np.union1d(grid, contact_times)
+    times = np.asarray(times, dtype=float)
+    radii = np.asarray(record.attrs["radii"], dtype=float)
+    masses = np.asarray(record.attrs["masses"], dtype=float)
+    centres, velocities, energies = [], [], []
+    for sphere in (1, 2):
+        centre, vel, spin, _, q, p, t_ref = _state(record, sphere, times)
+        dt = times - t_ref
+        mass = masses[sphere - 1]
+        omega = record[f"omega_{sphere}"].values
+        q_t, qdot_t = _free_modes(q, p, mass, omega, dt)
+        inertia = 0.4 * mass * radii[sphere - 1] ** 2
+        centres.append(centre + vel * dt[:, None])
+        velocities.append(vel)
+        energies.append(np.stack([
+            0.5 * mass * np.sum(vel**2, axis=1),
+            0.5 * inertia * np.sum(spin**2, axis=1),
+            0.5 * mass * np.sum(qdot_t**2, axis=1),
+            0.5 * mass * np.sum((omega * q_t) ** 2, axis=1),
+        ], axis=1))  # fmt: skip
+    axis = record.initial_centre.sel(sphere=2).values - record.initial_centre.sel(sphere=1).values
+    axis = axis / np.linalg.norm(axis)
+    distance = np.linalg.norm(centres[1] - centres[0], axis=1)
+    velocity = (velocities[1] - velocities[0]) @ axis
+    energy = np.stack(energies, axis=1)
+    kinetic = energy[:, :, :2].sum(axis=(1, 2))
+    potential = energy.sum(axis=(1, 2)) - kinetic
+    length, speed, work = "length of the radii", "length over time", "mass length² / time²"
+    return xr.Dataset(
+        {
+            "distance": ("time", distance, {"long_name": "centre distance |R|", "units": length}),
+            "overlap": ("time", radii.sum() - distance, {"long_name":
+                        "overlap delta = R1 + R2 - |R| (negative: apart)", "units": length}),
+            "velocity": ("time", velocity, {"long_name": "relative centre velocity along the "
+                         "initial line of centres", "units": speed}),
+            "energy": (("time", "sphere", "part"), energy, {"long_name": "energies",
+                       "units": work}),
+            "potential": ("time", potential, {"long_name": "E_tot - E_kin: energy missing "
+                          "from translation and rotation", "units": work}),
+        },
+        coords={"time": ("time", times, {"long_name": "time", "units": "time"}),
+                "sphere": [1, 2], "part": record.part.values},
+        attrs=dict(record.attrs),
+    )  # fmt: skip
+
+
+def closest_approach(record):
+    """Time of the least centre distance: the δ-collision after which |R| grows."""
+    if not record.sizes["contact"]:
+        raise ValueError("the record has no δ-collision")
+    return float(record.time.values[int(np.argmin(record.distance.values))])
+
+
+def surface_at(record, sphere, time, theta, phi):
+    """Sphere ``sphere``'s deformed surface at ``time``, in the world frame.
+
+    Returns points (…, 3) relative to its centre and their radial displacement |p| − R
+    (units of the radii); θ, φ are body angles, broadcast together.
+    """
+    attrs = record.attrs
+    i = sphere - 1
+    radius = float(attrs["radii"][i])
+    n_max = None if attrs["n_max"] < 0 else int(attrs["n_max"])
+    modes = mode_set(float(attrs["omega_max"]) / float(attrs["c_t"][i]), n_max=n_max,
+                     sigma=float(attrs["sigma"][i]), radius=radius)  # fmt: skip
+    t = np.array([float(time)])
+    _, _, spin, frame, q, p, t_ref = _state(record, sphere, t)
+    q_t, _ = _free_modes(q, p, float(attrs["masses"][i]), record[f"omega_{sphere}"].values,
+                         t - t_ref)  # fmt: skip
+    theta, phi = np.broadcast_arrays(np.asarray(theta, float), np.asarray(phi, float))
+    points, _, _ = modes.surface(q_t[0] / radius, theta.ravel(), phi.ravel())
+    world = _rotation(spin[0], float(t[0] - t_ref[0])) @ frame[0]
+    points = radius * points @ world.T
+    shape = theta.shape
+    return points.reshape(*shape, 3), (np.linalg.norm(points, axis=1) - radius).reshape(shape)
