@@ -52,23 +52,25 @@ def main(argv=None):
     parser.add_argument("--v", type=float, default=0.02)
     args = parser.parse_args(argv)
     numba.set_num_threads(1)
-    collide(args.v, omega_max=5.0, seed=1)  # compile outside the timings
+    collide(5.0, args.v, seed=1, record=False)  # compile outside the timings
     rows = []
     for omega_max in args.omega_max:
-        ds = collide(args.v, omega_max=omega_max, seed=1)
+        ds = collide(omega_max, args.v, initial_excitation=1e-7, seed=1, record=False)
         a = ds.attrs
         rows.append((a["n_modes"][0], mode_set(omega_max).n_max, a["wall_time_s"],
                      a["n_contacts"], a["n_steps"], a["n_gap_evaluations"], a["overshoots"],
-                     a["epsilon"], a["duration"], a["energy_error"]))  # fmt: skip
+                     a["restitution_coefficient"], a["contact_duration"],
+                     a["delta_collision_span"], a["energy_error"]))  # fmt: skip
         print(f"Omega_{omega_max:g}: {rows[-1][0]} modes, {a['wall_time_s']:.1f} s, "
               f"{a['n_contacts']} delta-collisions, {a['n_gap_evaluations']} gap evaluations, "
-              f"{a['overshoots']} overshoots, eps = {a['epsilon']:.5f}, "
-              f"duration = {a['duration']:.3f}", flush=True)  # fmt: skip
+              f"{a['overshoots']} overshoots, eps = {a['restitution_coefficient']:.5f}, "
+              f"duration = {a['contact_duration']:.3f}", flush=True)  # fmt: skip
     n_max = np.array([5, 10, 15, 20, 25, 30])
     cost = np.array([_point_cost(int(n)) for n in n_max])
     names = ("n_modes", "n_max", "wall_time", "n_contacts", "n_steps", "n_gap_evaluations",
-             "overshoots", "epsilon", "duration", "energy_error")  # fmt: skip
-    units = ("1", "1", "s", "1", "1", "1", "1", "1", "time (R/c_t)", "1")
+             "overshoots", "restitution_coefficient", "contact_duration",
+             "delta_collision_span", "energy_error")  # fmt: skip
+    units = ("1", "1", "s", "1", "1", "1", "1", "1", "time (R/c_t)", "time (R/c_t)", "1")
     columns = list(zip(*rows, strict=True))
     ds = xr.Dataset(
         {
@@ -82,7 +84,7 @@ def main(argv=None):
                 {"long_name": "largest mode frequency", "units": "c_t / R"},
             )
         },
-        attrs={"v": args.v, "noise": 1e-7},
+        attrs={"v": args.v, "initial_excitation": 1e-7},
     )
     ds["point_cost"] = ("surface_n_max", cost, {"long_name": "one surface point with its "
                                                 "tangents", "units": "s"})  # fmt: skip

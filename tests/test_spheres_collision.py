@@ -7,22 +7,22 @@ from scipy.optimize import brentq
 from restitution.spheres import mode_set
 from restitution.spheres.collision import collide, thesis_units
 
-FEW = dict(omega_max=8.0, seed=3)  # 64 modes per sphere, n ≤ 5
+FEW = dict(seed=3)  # with omega_max = 8: 64 modes per sphere, n ≤ 5
 
 
 @pytest.fixture(scope="module")
 def oblique():
     """An oblique collision with a visible initial excitation (so that it rotates)."""
-    return collide(0.05, b=0.6, noise=1e-4, **FEW)
+    return collide(8.0, 0.05, b=0.6, initial_excitation=1e-4, **FEW)
 
 
 def test_rigid_spheres_reflect_specularly():
     """No modes: one δ-collision, ε = 1, the normal component reversed (ch. 4.4)."""
-    head_on = collide(0.1, omega_max=0)
+    head_on = collide(0, 0.1)
     assert head_on.attrs["n_contacts"] == 1
-    assert head_on.attrs["epsilon"] == pytest.approx(1.0, abs=1e-14)
+    assert head_on.attrs["restitution_coefficient"] == pytest.approx(1.0, abs=1e-14)
     b = 1.2
-    ds = collide(0.1, b=b, omega_max=0)
+    ds = collide(0, 0.1, b=b)
     assert ds.attrs["n_contacts"] == 1
     n = ds.normal.values[0]
     assert n[1] == pytest.approx(b / 2, abs=1e-6)  # the line of centres at contact
@@ -36,7 +36,7 @@ def _totals(ds, masses=(1.0, 1.0), radii=(1.0, 1.0)):
     """Energy, momentum and angular momentum after every δ-collision, and initially."""
     m = np.array(masses)[:, None]
     inertia = 0.4 * np.array(masses) * np.array(radii) ** 2
-    energy = ds.energy.sum(("sphere", "part")).values
+    energy = ds.contact_energy.sum(("sphere", "part")).values
     momentum = (m * ds.centre_velocity).sum("sphere").values
     orbital = np.cross(ds.centre.values, m * ds.centre_velocity.values).sum(axis=1)
     angular = orbital + (inertia[:, None] * ds.spin.values).sum(axis=1)
@@ -74,7 +74,7 @@ def test_each_delta_collision_reverses_the_normal_velocity(oblique):
 def _state(ds, t, i):
     """Sphere i's mode coordinates, centre and frame at time t, evolved here from the
     dataset's last δ-collision before t (an independent free evolution)."""
-    times = ds.time.values
+    times = ds.contact_time.values
     k = np.searchsorted(times, t, side="right") - 1
     tag = f"{i + 1}"
     if k < 0:
@@ -129,9 +129,9 @@ def _penetration(ds, t, modes, n=41, half_width=0.35, towards=None):
 def test_no_interpenetration_by_dense_independent_sampling():
     """At every δ-collision the surfaces touch to the tolerance and do not overlap, and
     between δ-collisions they are apart (41 × 41 points of sphere 1 near the contact)."""
-    ds = collide(0.05, noise=1e-4, **FEW)
+    ds = collide(8.0, 0.05, initial_excitation=1e-4, **FEW)
     modes = [mode_set(8.0, radius=1.0)] * 2
-    times, points = ds.time.values, ds.point.values
+    times, points = ds.contact_time.values, ds.point.values
     at_contacts = [_penetration(ds, t, modes, half_width=0.01, towards=x)
                    for t, x in zip(times[::3], points[::3], strict=True)]  # fmt: skip
     wide = [_penetration(ds, t, modes) for t in times[::3]]
@@ -144,21 +144,23 @@ def test_no_interpenetration_by_dense_independent_sampling():
 def test_the_fixed_step_misses_contacts():
     """The thesis' search (fixed steps, here a whole period of the fastest mode) steps over
     contacts that the bounded search finds; the bounded one never lands in an overlap."""
-    bounded = collide(0.05, **FEW)
-    coarse = collide(0.05, search="fixed", fixed_step=1.0, **FEW)
+    bounded = collide(8.0, 0.05, **FEW)
+    coarse = collide(8.0, 0.05, search="fixed", fixed_step=1.0, **FEW)
     assert bounded.attrs["overshoots"] == 0
     assert coarse.attrs["n_contacts"] < bounded.attrs["n_contacts"]
-    assert abs(coarse.attrs["epsilon"] - bounded.attrs["epsilon"]) > 1e-4
+    eps = "restitution_coefficient"
+    assert abs(coarse.attrs[eps] - bounded.attrs[eps]) > 1e-4
 
 
 def test_slow_collisions_last_as_long_at_every_velocity():
     """Few modes, low velocity (ch. 4.6, Fig. 5.5): with the excitation scaled with v, the
     contact times scale out: v = 0.001 and 0.01 give the same duration and ε."""
-    runs = [collide(v, omega_max=8.0, noise=1e-6 * v, seed=3) for v in (0.001, 0.01)]
+    runs = [collide(8.0, v, initial_excitation=1e-6 * v, seed=3) for v in (0.001, 0.01)]
     slow, fast = runs
     assert slow.attrs["n_contacts"] == fast.attrs["n_contacts"]
-    assert slow.attrs["duration"] == pytest.approx(fast.attrs["duration"], rel=1e-3)
-    assert slow.attrs["epsilon"] == pytest.approx(fast.attrs["epsilon"], abs=1e-4)
+    eps, tau = "restitution_coefficient", "contact_duration"
+    assert slow.attrs[tau] == pytest.approx(fast.attrs[tau], rel=1e-3)
+    assert slow.attrs[eps] == pytest.approx(fast.attrs[eps], abs=1e-4)
 
 
 def _breathing_reference(v, omega_max):
@@ -210,11 +212,11 @@ def test_breathing_modes_reduce_to_the_one_dimensional_scheme():
     """The one-dimensional limit: with the n = 0 modes only, the spheres stay spherical and
     touch on the axis, and the simulator reproduces the 1D δ-collision scheme (ch. 4.1)
     contact by contact."""
-    ds = collide(0.05, omega_max=20.0, n_max=0, noise=0.0)
+    ds = collide(20.0, 0.05, n_max=0, initial_excitation=0.0)
     times, epsilon = _breathing_reference(0.05, 20.0)
     assert ds.attrs["n_contacts"] == len(times) > 1
-    np.testing.assert_allclose(ds.time.values, times, atol=1e-9)
-    assert ds.attrs["epsilon"] == pytest.approx(epsilon, abs=1e-9)
+    np.testing.assert_allclose(ds.contact_time.values, times, atol=1e-9)
+    assert ds.attrs["restitution_coefficient"] == pytest.approx(epsilon, abs=1e-9)
 
 
 def test_thesis_units_of_unequal_spheres():
@@ -232,11 +234,30 @@ def test_thesis_units_of_unequal_spheres():
         (dict(v=0.1, b=2.5), "b must be in"),
         (dict(v=0.1, radii=(1.0, -1.0)), "radii must be"),
         (dict(v=0.1, search="adaptive"), "search must be"),
+        (dict(v=0.1, model="axisymmetric"), "model must be"),
+        (dict(v=0.1, initial_excitation=-1.0), "initial_excitation must be"),
     ],
 )
 def test_bad_input_is_refused(kwargs, match):
     with pytest.raises(ValueError, match=match):
-        collide(**kwargs)
+        collide(8.0, **kwargs)
+
+
+def test_the_record_of_the_public_api(oblique):
+    """collide(omega_max, v, ...) returns the time series and the attributes its contract
+    names; the contact duration is the time between the instants |R| = R₁ + R₂, which
+    the time series confirms; one material by default (M ∝ R³ in the units 5.6)."""
+    for name in ("distance", "overlap", "velocity", "energy"):
+        assert oblique[name].dims[0] == "time"
+    for name in ("restitution_coefficient", "contact_duration", "n_contacts",
+                 "energy_error", "wall_time_s"):  # fmt: skip
+        assert name in oblique.attrs
+    inside = oblique.time.values[oblique.overlap.values > 0]
+    assert inside[-1] - inside[0] == pytest.approx(oblique.attrs["contact_duration"],
+                                                   abs=3 * np.diff(oblique.time).max())  # fmt: skip
+    slim = collide(0, 0.1, radii=(0.75, 1.5), record=False)
+    assert slim.attrs["masses"] == pytest.approx([0.5625, 4.5])
+    assert "time" not in slim.dims and "q1" not in slim
 
 
 def test_timeline_rebuilds_the_motion_between_delta_collisions(oblique):
@@ -244,7 +265,7 @@ def test_timeline_rebuilds_the_motion_between_delta_collisions(oblique):
     δ-collisions, keeps the total energy to 1e-12 and equals the record at its δ-collisions."""
     from restitution.spheres import timeline
 
-    times = np.sort(np.random.default_rng(5).uniform(0, 1.5 * oblique.time.values[-1], 40))
+    times = np.sort(np.random.default_rng(5).uniform(0, 1.5 * oblique.contact_time.values[-1], 40))
     tl = timeline(oblique, times)
     for j, t in enumerate(times):
         centres = [_state(oblique, t, i)[1] for i in range(2)]
@@ -258,8 +279,8 @@ def test_timeline_rebuilds_the_motion_between_delta_collisions(oblique):
     full = timeline(oblique)
     total = full.energy.sum(("sphere", "part")).values
     assert np.ptp(total) <= 1e-12 * total.mean()
-    at = np.searchsorted(full.time.values, oblique.time.values)
-    np.testing.assert_allclose(full.energy.values[at], oblique.energy.values, rtol=1e-12,
+    at = np.searchsorted(full.time.values, oblique.contact_time.values)
+    np.testing.assert_allclose(full.energy.values[at], oblique.contact_energy.values, rtol=1e-12,
                                atol=1e-22)  # fmt: skip
 
 
@@ -273,10 +294,10 @@ def test_few_modes_at_low_velocity_are_harmonic():
 
     from restitution.spheres import timeline
 
-    record = collide(0.01, omega_max=25.0, n_max=10, seed=1)
+    record = collide(25.0, 0.01, n_max=10, initial_excitation=1e-7, seed=1)  # scene "harmonic"
     lateral = np.hypot(record.point.values[:, 1], record.point.values[:, 2])
     assert lateral.max() < 1e-3
-    times = record.time.values
+    times = record.contact_time.values
     tl = timeline(record, 0.5 * (times[1:] + times[:-1]))
     inside = tl.overlap.values > 0
     delta, potential = tl.overlap.values[inside], tl.potential.values[inside]

@@ -21,10 +21,10 @@ def mode_set_name(record):
 
 def window(record, margin=0.15):
     """A time grid around the collision, dense enough for the δ-collisions' steps."""
-    first, last = record.time.values[0], record.time.values[-1]
+    first, last = record.contact_time.values[0], record.contact_time.values[-1]
     pad = margin * (last - first)
     grid = np.linspace(max(0.0, first - pad), last + pad, 4000)
-    return np.union1d(grid, record.time.values)
+    return np.union1d(grid, record.contact_time.values)
 
 
 def fig_5_3(fig):
@@ -37,7 +37,7 @@ def fig_5_3(fig):
     ax2.set_ylabel("|R|")
     a = record.attrs
     title = (f"Fig. 5.3: head-on, {mode_set_name(record)}, v = {a['v']:g}: "
-             f"{a['n_contacts']} δ-collisions, ε = {a['epsilon']:.4f}")  # fmt: skip
+             f"{a['n_contacts']} δ-collisions, ε = {a['restitution_coefficient']:.4f}")  # fmt: skip
     finish_axes(ax, "t", "relative velocity", title, legend=False)
     lines = ax.get_lines() + ax2.get_lines()
     ax.legend(lines, [line.get_label() for line in lines], fontsize=8, frameon=False,
@@ -69,10 +69,10 @@ def fig_5_5(fig):
     for record, style in zip(RECORDS, ("C0-", "C1--"), strict=True):
         tl = timeline(record, window(record))
         v0 = record.attrs["v"]
-        t0 = record.time.values[0]
+        t0 = record.contact_time.values[0]
         ax.plot(tl.time - t0, tl.velocity / v0, style, lw=1.0,
-                label=f"v(0) = {v0:g}: duration {record.attrs['duration']:.4f}, "
-                      f"ε = {record.attrs['epsilon']:.4f}")  # fmt: skip
+                label=f"v(0) = {v0:g}: duration {record.attrs['contact_duration']:.4f}, "
+                      f"ε = {record.attrs['restitution_coefficient']:.4f}")  # fmt: skip
     finish_axes(ax, "t − t(first δ-collision)", "relative velocity / v(0)",
                 f"Fig. 5.5: the duration does not depend on v ({mode_set_name(RECORDS[0])}); "
                 r"Hertz: $\propto v^{-1/5}$")  # fmt: skip

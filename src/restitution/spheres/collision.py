@@ -53,6 +53,8 @@ from .surface import mode_set
 __all__ = ["collide", "thesis_units"]
 
 SEARCHES = ("bounded", "fixed")
+#: Models of the spheres (the reduced ones of the Hertz comparison are to come).
+MODELS = ("full",)
 
 
 def thesis_units(radii, masses, c_t):
@@ -216,28 +218,42 @@ def _check_pair(name, value):
     return pair
 
 
-def collide(v, *, b=0.0, radii=(1.0, 1.0), masses=(1.0, 1.0), c_t=(1.0, 1.0),
-            sigma=(1 / 3, 1 / 3), omega_max=15.0, n_max=None, noise=1e-7, seed=0,
-            search="bounded", fixed_step=0.1, tolerance=1e-11, start_gap=1e-3,
-            max_steps=10**6, progress=None):  # fmt: skip
+def collide(omega_max, v, *, b=0.0, radii=(1.0, 1.0), n_max=None, sigma=1 / 3,
+            initial_excitation=1e-6, seed=0, model="full", record=True, masses=None,
+            c_t=(1.0, 1.0), search="bounded", fixed_step=0.1, tolerance=1e-11,
+            start_gap=1e-3, max_steps=10**6, progress=None):  # fmt: skip
     """Simulate one collision of two elastic spheres as δ-collisions (thesis ch. 5.2).
 
     Parameters
     ----------
+    omega_max : float
+        The mode set Ω_ωmax (Ω_ωmax,nmax with ``n_max``) of each sphere (5.3), ω in the
+        units of c_t over those of the radii; ``omega_max=0`` gives rigid spheres.
     v : float
-        Approach speed |V₂ − V₁| (> 0).
+        Approach speed |V₂ − V₁| (> 0), units (5.5).
     b : float
         Impact parameter, 0 ≤ b < R₁ + R₂ (Fig. 5.2).
-    radii, masses, c_t, sigma : pair of float
-        Each sphere's radius, mass, transversal sound speed and Poisson number.
-    omega_max, n_max : float, int or None
-        The mode set Ω_ωmax (Ω_ωmax,nmax) of each sphere (5.3), ω in the units of c_t
-        over those of the radii; ``omega_max=0`` gives rigid spheres.
-    noise : float
+    radii : pair of float
+        The radii in the units (5.4).
+    n_max : int or None
+        Largest degree n of the mode set.
+    sigma : float or pair of float
+        Poisson number (of each sphere).
+    initial_excitation : float
         RMS of every mode's initial coordinate (a length; the momentum's RMS is Mω
         times it): the tiny random excitation that breaks the symmetry (ch. 5.2 step 1).
     seed : int or numpy.random.SeedSequence
         Seed of that excitation.
+    model : {"full"}
+        The model of the spheres: every mode of the set (the reduced models of the Hertz
+        comparison will be further values).
+    record : bool
+        Also store the time series (:func:`~restitution.spheres.timeline`) and the full
+        state after every δ-collision; ``False`` keeps the per-contact scalars only.
+    masses : pair of float, optional
+        Masses in the units (5.6); default one material, M_i ∝ R_i³.
+    c_t : pair of float
+        Transversal sound speeds in the units (5.5).
     search : {"bounded", "fixed"}
         "bounded" steps as far as the bounds on the motion allow (below); "fixed" steps by
         ``fixed_step`` times the fastest mode's period and bisects on an overlap, as the
@@ -254,13 +270,18 @@ def collide(v, *, b=0.0, radii=(1.0, 1.0), masses=(1.0, 1.0), c_t=(1.0, 1.0),
     Returns
     -------
     xarray.Dataset
-        One row per δ-collision (dimension ``contact``): time, centre distance, relative
-        velocity along the initial line of centres, C, D, the contact point and normal,
-        and the energies after it; attributes ``epsilon`` (ratio of the normal relative
-        velocities after and before), ``energy_ratio`` (translational), ``duration``
-        (first to last δ-collision), ``n_contacts``, ``n_steps``, ``n_gap_evaluations``,
+        Over ``time`` (with ``record``): centre distance, overlap δ, relative velocity and
+        the energies of :func:`~restitution.spheres.timeline`. Over ``contact``, one row
+        per δ-collision: ``contact_time``, ``contact_distance``, ``contact_velocity``
+        (relative centre velocity along the initial line of centres, after it), C, D,
+        the contact point and normal, ``contact_energy`` and (with ``record``) the full
+        state after it. Attributes: ``restitution_coefficient`` (ratio of the normal
+        relative velocities after and before, ch. 5.3), ``contact_duration`` (between
+        the two instants the centre distance equals R₁ + R₂; 0 if it never falls below),
+        ``delta_collision_span`` (first to last δ-collision), ``energy_ratio``
+        (translational), ``n_contacts``, ``n_steps``, ``n_gap_evaluations``,
         ``energy_error`` (relative), ``overshoots`` (steps that landed in an overlap,
-        then bisected back), ``wall_time_s``.
+        then went back to the first zero), ``wall_time_s``.
 
     Notes
     -----
@@ -278,8 +299,19 @@ def collide(v, *, b=0.0, radii=(1.0, 1.0), masses=(1.0, 1.0), c_t=(1.0, 1.0),
     v = float(v)
     if not (math.isfinite(v) and v > 0):
         raise ValueError(f"v must be a finite positive speed (got {v!r})")
+    if model not in MODELS:
+        raise ValueError(f"model must be one of {MODELS} (got {model!r})")
     radii = _check_pair("radii", radii)
+    if masses is None:  # one material: M ∝ R³, in the units (5.6)
+        cubes = (radii[0] ** 3, radii[1] ** 3)
+        unit = 2 * cubes[0] * cubes[1] / (cubes[0] + cubes[1])
+        masses = (cubes[0] / unit, cubes[1] / unit)
     masses = _check_pair("masses", masses)
+    if np.ndim(sigma) == 0:
+        sigma = (sigma, sigma)
+    noise = float(initial_excitation)
+    if not (math.isfinite(noise) and noise >= 0):
+        raise ValueError(f"initial_excitation must be >= 0 (got {initial_excitation!r})")
     c_t = _check_pair("c_t", c_t)
     sigma = tuple(float(x) for x in sigma)
     if not 0 <= b < radii[0] + radii[1]:
@@ -358,18 +390,27 @@ def collide(v, *, b=0.0, radii=(1.0, 1.0), masses=(1.0, 1.0), c_t=(1.0, 1.0),
     n0 = normal0 if normal0 is not None else rdot0 / np.linalg.norm(rdot0)
     epsilon = -float(rdot @ n0) / float(rdot0 @ n0)
     e1 = total_energy()
-    return _dataset(rows, initial, spheres, dict(
-        epsilon=epsilon,
+    ds = _dataset(rows, initial, spheres, dict(
+        restitution_coefficient=epsilon,
         energy_ratio=float(rdot @ rdot) / float(rdot0 @ rdot0),
-        duration=(rows[-1]["time"] - rows[0]["time"]) if rows else 0.0,
+        delta_collision_span=(rows[-1]["time"] - rows[0]["time"]) if rows else 0.0,
         n_contacts=len(rows), n_steps=steps, n_gap_evaluations=pair.evaluations,
         energy_error=(e1 - e0) / e0, overshoots=overshoots,
         n_modes=[len(s.modes) for s in spheres], v=v, b=float(b), radii=list(radii),
         masses=list(masses), c_t=list(c_t), sigma=list(sigma), omega_max=float(omega_max),
-        n_max=-1 if n_max is None else int(n_max), noise=float(noise), search=search,
-        fixed_step=float(fixed_step), tolerance=float(tolerance),
-        wall_time_s=time.perf_counter() - t_start,
+        n_max=-1 if n_max is None else int(n_max), initial_excitation=noise, seed=str(seed),
+        model=model, search=search, fixed_step=float(fixed_step), tolerance=float(tolerance),
     ))  # fmt: skip
+    from .timeline import contact_duration, timeline  # the timeline reads this record
+
+    ds.attrs["contact_duration"] = contact_duration(ds)
+    if record:
+        ds = ds.merge(timeline(ds))
+    else:
+        ds = ds.drop_vars([n for n in ds.data_vars if ds[n].dims[-1].startswith("mode")
+                           or n in ("centre", "centre_velocity", "spin", "frame")])  # fmt: skip
+    ds.attrs["wall_time_s"] = time.perf_counter() - t_start
+    return ds
 
 
 def _gap_search(pair, t, starts, spheres):
@@ -481,22 +522,39 @@ def _bounded_step(spheres, gaps, rates):
 
 
 def _bisect_back(pair, spheres, t_lo, t_hi, minima, tolerance):
-    """First time in (t_lo, t_hi] with 0 ≤ G ≤ tolerance, by bisection on the sign of G.
-
+    """First time in (t_lo, t_hi] with 0 ≤ G ≤ tolerance, bracketing the sign change of G
+    (G(t_lo) > 0 > G(t_hi)) by regula falsi with the Illinois modification, which
+    converges superlinearly where plain bisection would halve the bracket 30 times.
     Every evaluation descends from the minima found at both ends, so that G is the same
     function of time throughout.
     """
     starts = minima[:, 1:]
+    g_lo, _, _, _ = _gap_search(pair, t_lo, starts, spheres)
+    g_lo = float(g_lo[0, 0])
+    g_hi = float(minima[0, 0])
+    side = 0
     for _ in range(200):
-        t_mid = 0.5 * (t_lo + t_hi)
+        if g_lo > 0 > g_hi and t_hi - t_lo > 1e-12 * max(1.0, t_hi):
+            t_mid = t_hi - g_hi * (t_hi - t_lo) / (g_hi - g_lo)
+            if not t_lo < t_mid < t_hi:
+                t_mid = 0.5 * (t_lo + t_hi)
+        else:
+            t_mid = 0.5 * (t_lo + t_hi)
         found, world, _, _ = _gap_search(pair, t_mid, starts, spheres)
         starts = np.concatenate([found[:, 1:], minima[:, 1:]])[: 2 * _KEEP_MINIMA]
-        if found[0, 0] < 0:
-            t_hi = t_mid
+        g = float(found[0, 0])
+        if g < 0:
+            t_hi, g_hi = t_mid, g
+            if side == -1:
+                g_lo *= 0.5  # Illinois: the stale end's weight halved
+            side = -1
         else:
-            t_lo = t_mid
-            if found[0, 0] <= tolerance:
+            if g <= tolerance:
                 return t_mid, found, world
+            t_lo, g_lo = t_mid, g
+            if side == 1:
+                g_hi *= 0.5
+            side = 1
     found, world, _, _ = _gap_search(pair, t_lo, starts, spheres)
     return t_lo, found, world
 
@@ -577,9 +635,10 @@ def _dataset(rows, initial, spheres, attrs):
     length, speed = "length of the radii", "length over time"
     states = [r["state"] for r in rows]
     data = {
-        "time": var("contact", col("time"), "time of the δ-collision", "time"),
-        "distance": var("contact", col("distance"), "centre distance |R|", length),
-        "velocity": var(
+        "contact_time": var("contact", col("time"), "time of the δ-collision", "time"),
+        "contact_distance": var("contact", col("distance"), "centre distance |R| at the "
+                                "δ-collision", length),
+        "contact_velocity": var(
             "contact",
             col("velocity"),
             "relative centre velocity along the line of centres, after",
@@ -606,7 +665,7 @@ def _dataset(rows, initial, spheres, attrs):
             "contact normal, from sphere 1 to sphere 2",
             "1",
         ),
-        "energy": var(
+        "contact_energy": var(
             ("contact", "sphere", "part"),
             col("energies").reshape(k, 2, 4),
             "energies after the δ-collision",

@@ -22,12 +22,12 @@ import xarray as xr
 from .collision import _rotation
 from .surface import mode_set
 
-__all__ = ["closest_approach", "surface_at", "timeline"]
+__all__ = ["closest_approach", "contact_duration", "surface_at", "timeline"]
 
 
 def _segments(record, times):
     """Index of the last δ-collision at or before each time (−1: before the first)."""
-    return np.searchsorted(record.time.values, times, side="right") - 1
+    return np.searchsorted(record.contact_time.values, times, side="right") - 1
 
 
 def _state(record, sphere, times):
@@ -36,7 +36,7 @@ def _state(record, sphere, times):
     seg = _segments(record, times)
     after = seg >= 0
     k = np.where(after, seg, 0)
-    t_ref = np.where(after, record.time.values[k], 0.0)
+    t_ref = np.where(after, record.contact_time.values[k], 0.0)
 
     def pick(name):
         if name in ("q", "p"):
@@ -79,7 +79,7 @@ def timeline(record, times=None, *, points_per_contact=8):
         vibration_potential), with ``potential`` = E_tot − E_kin, the energy missing from
         the centres' kinetic energy (the thesis' "potential" energy, Fig. 5.4).
     """
-    contact_times = record.time.values
+    contact_times = record.contact_time.values
     if times is None:
         end = 2.0 * contact_times[-1] if contact_times.size else 1.0
         grid = np.linspace(0.0, end, max(2, points_per_contact * max(contact_times.size, 64)))
@@ -124,7 +124,7 @@ def timeline(record, times=None, *, points_per_contact=8):
                           "from translation and rotation", "units": work}),
         },
         coords={"time": ("time", times, {"long_name": "time", "units": "time"}),
-                "sphere": [1, 2], "part": record.part.values},
+                "sphere": record.sphere, "part": record.part},
         attrs=dict(record.attrs),
     )  # fmt: skip
 
@@ -133,7 +133,35 @@ def closest_approach(record):
     """Time of the least centre distance: the δ-collision after which |R| grows."""
     if not record.sizes["contact"]:
         raise ValueError("the record has no δ-collision")
-    return float(record.time.values[int(np.argmin(record.distance.values))])
+    return float(record.contact_time.values[int(np.argmin(record.contact_distance.values))])
+
+
+def contact_duration(record):
+    """Time between the two instants the centre distance equals R₁ + R₂ (0 if it never
+    falls below), from the exact motion between δ-collisions."""
+    from scipy.optimize import brentq
+
+    reach = float(np.sum(record.attrs["radii"]))
+    times = record.contact_time.values
+    if not times.size:
+        return 0.0
+
+    def excess(t):
+        return float(timeline(record, [t]).distance.values[0]) - reach
+
+    # after the last δ-collision the centres recede on straight lines: past the time at
+    # which they would, at the slowest, be R₁ + R₂ apart, no crossing is left
+    after = timeline(record, [times[-1]])
+    receding = max(abs(float(after.velocity.values[0])), 1e-12)
+    end = times[-1] + 2 * max(0.0, -excess(times[-1])) / receding + 1e-9
+    grid = np.union1d(np.linspace(0.0, end, 64 * max(times.size, 8)), times)
+    values = timeline(record, grid).distance.values - reach
+    change = np.flatnonzero(np.sign(values[:-1]) * np.sign(values[1:]) < 0)
+    if not change.size:
+        return 0.0
+    t_in = brentq(excess, grid[change[0]], grid[change[0] + 1], xtol=1e-14)
+    t_out = brentq(excess, grid[change[-1]], grid[change[-1] + 1], xtol=1e-14)
+    return float(t_out - t_in)
 
 
 def surface_at(record, sphere, time, theta, phi):
