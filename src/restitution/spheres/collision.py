@@ -636,8 +636,9 @@ def _dataset(rows, initial, spheres, attrs):
     states = [r["state"] for r in rows]
     data = {
         "contact_time": var("contact", col("time"), "time of the δ-collision", "time"),
-        "contact_distance": var("contact", col("distance"), "centre distance |R| at the "
-                                "δ-collision", length),
+        "contact_distance": var(
+            "contact", col("distance"), "centre distance |R| at the δ-collision", length
+        ),
         "contact_velocity": var(
             "contact",
             col("velocity"),

@@ -136,6 +136,26 @@ def closest_approach(record):
     return float(record.contact_time.values[int(np.argmin(record.contact_distance.values))])
 
 
+def _distance(record, times):
+    """Centre distance |R| at ``times``: the centres alone, no modes."""
+    times = np.asarray(times, dtype=float)
+    seg = _segments(record, times)
+    after = seg >= 0
+    k = np.where(after, seg, 0)
+    t_ref = np.where(after, record.contact_time.values[k], 0.0)[:, None]
+    ends = []
+    for i in range(2):
+        start = record.initial_centre.values[i], record.initial_centre_velocity.values[i]
+        if record.sizes["contact"]:
+            later = record.centre.values[k, i], record.centre_velocity.values[k, i]
+        else:
+            later = start
+        centre = np.where(after[:, None], later[0], start[0])
+        velocity = np.where(after[:, None], later[1], start[1])
+        ends.append(centre + velocity * (times[:, None] - t_ref))
+    return np.linalg.norm(ends[1] - ends[0], axis=1)
+
+
 def contact_duration(record):
     """Time between the two instants the centre distance equals R₁ + R₂ (0 if it never
     falls below), from the exact motion between δ-collisions."""
@@ -147,15 +167,15 @@ def contact_duration(record):
         return 0.0
 
     def excess(t):
-        return float(timeline(record, [t]).distance.values[0]) - reach
+        return float(_distance(record, [t])[0]) - reach
 
     # after the last δ-collision the centres recede on straight lines: past the time at
     # which they would, at the slowest, be R₁ + R₂ apart, no crossing is left
-    after = timeline(record, [times[-1]])
-    receding = max(abs(float(after.velocity.values[0])), 1e-12)
+    last = record.centre_velocity.values[-1]
+    receding = max(float(np.linalg.norm(last[1] - last[0])), 1e-12)
     end = times[-1] + 2 * max(0.0, -excess(times[-1])) / receding + 1e-9
     grid = np.union1d(np.linspace(0.0, end, 64 * max(times.size, 8)), times)
-    values = timeline(record, grid).distance.values - reach
+    values = _distance(record, grid) - reach
     change = np.flatnonzero(np.sign(values[:-1]) * np.sign(values[1:]) < 0)
     if not change.size:
         return 0.0
