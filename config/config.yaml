@@ -111,3 +111,9 @@ spheres:
     harmonic_slow: {v: 0.001, omega_max: 25.0, n_max: 10, noise: 1.0e-7, seed: 1}   # Fig. 5.5
     closest:       {v: 0.01, omega_max: 20.0, n_max: null, noise: 1.0e-7, seed: 1}  # Fig. 5.6
   fig_5_6: {exaggeration: 20.0}   # radial displacement drawn this many times larger
+  fixed_step:   # the thesis' fixed-step search against its step, paired with the bounded one
+    omega_max: 15.0
+    v: 0.02
+    steps: [0.03, 0.1, 0.3, 1.0, 3.0]   # units: period of the fastest mode (thesis: 0.1)
+    seeds: [1, 2, 3]
+    initial_excitation: 1.0e-6

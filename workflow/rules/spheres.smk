@@ -57,17 +57,38 @@ rule spheres_collision:
         "../scripts/spheres_collision.py"
 
 
+rule spheres_fixed_step:
+    """Missed δ-collisions and errors of the fixed-step search against its step."""
+    output:
+        f"{RESULTS}/benchmarks/spheres_fixed_step.nc",
+    log:
+        f"{RESULTS}/logs/spheres_fixed_step.log",
+    params:
+        fixed_step=config["spheres"]["fixed_step"],  # a change reruns the rule
+    threads: 1  # single-core timings
+    resources:
+        mem_mb=2000,
+        runtime=30,
+    script:
+        "../scripts/spheres_fixed_step.py"
+
+
+def scene_file(scene):
+    return f"{RESULTS}/spheres/collision_{scene}.nc"
+
+
 SPHERES_FIGURE_INPUT = {
-    "fig_5_3": ["harmonic"],
-    "fig_5_4": ["harmonic"],
-    "fig_5_5": ["harmonic", "harmonic_slow"],
-    "fig_5_6": ["closest"],
+    "fig_5_3": [scene_file("harmonic")],
+    "fig_5_4": [scene_file("harmonic")],
+    "fig_5_5": [scene_file("harmonic"), scene_file("harmonic_slow")],
+    "fig_5_6": [scene_file("closest")],
+    "bench_spheres_fixed_step": [f"{RESULTS}/benchmarks/spheres_fixed_step.nc"],
 }
 
 
 rule spheres_figure:
     input:
-        lambda wc: [f"{RESULTS}/spheres/collision_{s}.nc" for s in SPHERES_FIGURE_INPUT[wc.figure]],
+        lambda wc: SPHERES_FIGURE_INPUT[wc.figure],
     output:
         report(
             f"{RESULTS}/figures/{{figure}}.png",
@@ -80,6 +101,8 @@ rule spheres_figure:
         f"{RESULTS}/logs/{{figure}}.log",
     wildcard_constraints:
         figure="|".join(SPHERES_FIGURE_INPUT),
+    params:
+        fig_5_6=config["spheres"]["fig_5_6"],
     threads: 1
     script:
         "../scripts/fig_spheres.py"

@@ -334,7 +334,7 @@ properties:
     type: object
     description: "Ch. 5: elastic spheres with Lamb's vibrational modes (restitution.spheres)."
     additionalProperties: false
-    required: [sigma, modes, fig_5_1, collisions, fig_5_6]
+    required: [sigma, modes, fig_5_1, collisions, fig_5_6, fixed_step]
     properties:
       sigma:
         type: number
@@ -386,6 +386,25 @@ properties:
             type: number
             exclusiveMinimum: 0
             description: Factor by which Fig. 5.6 draws the radial displacement.
+      fixed_step:
+        type: object
+        description: The thesis' fixed-step contact search against its step (benchmark).
+        additionalProperties: false
+        required: [omega_max, v, steps, seeds, initial_excitation]
+        properties:
+          omega_max: {type: number, exclusiveMinimum: 0, description: "omega_max of the mode set, units c_t/R."}
+          v: {type: number, exclusiveMinimum: 0, description: Approach speed.}
+          steps:
+            type: array
+            minItems: 1
+            items: {type: number, exclusiveMinimum: 0}
+            description: Fixed steps, in units of the period of the fastest mode.
+          seeds:
+            type: array
+            minItems: 1
+            items: {type: integer, minimum: 0}
+            description: One collision per seed, run with both searches.
+          initial_excitation: {type: number, minimum: 0, description: RMS initial mode coordinate.}
 $defs:
   sphere_collision:
     type: object

@@ -80,7 +80,7 @@ def fig_5_5(fig):
 
 def fig_5_6(fig):
     record = RECORDS[0]
-    exaggeration = snakemake.config["spheres"]["fig_5_6"]["exaggeration"]  # noqa: F821
+    exaggeration = snakemake.params.fig_5_6["exaggeration"]  # noqa: F821
     t_c = closest_approach(record)
     phi = np.linspace(0.0, 2 * np.pi, 721)
     points, radial = surface_at(record, 1, t_c, np.full_like(phi, np.pi / 2), phi)
@@ -102,6 +102,32 @@ def fig_5_6(fig):
     fig.suptitle("Fig. 5.6: deformation at the closest approach", fontsize=10)
 
 
-fig = plt.figure(figsize=(9 if FIGURE == "fig_5_6" else 7, 4.5), layout="constrained")
+def bench_spheres_fixed_step(fig):
+    ds = RECORDS[0]
+    step = ds.step.values
+    missed = (ds.bounded_contacts - ds.fixed_contacts).clip(min=0)
+    ax1, ax2 = fig.subplots(1, 2)
+    ax1.semilogx(step, (missed > 0).mean("seed"), "C3o-", label="collisions with a missed contact")
+    ax1.semilogx(step, (missed / ds.bounded_contacts).mean("seed"), "C0s--",
+                 label="fraction of δ-collisions missed")  # fmt: skip
+    ax1.axvline(0.1, color="k", lw=0.6, ls=":")
+    finish_axes(ax1, "fixed step / fastest period", "fraction",
+                f"Ω{ds.attrs['omega_max']:g}, v = {ds.attrs['v']:g}, "
+                f"{ds.sizes['seed']} seeds (dotted: the thesis' step)", fontsize=9)  # fmt: skip
+    floor = 1e-16
+    ax2.loglog(step, ds.epsilon_error.mean("seed") + floor, "C3o-", label="mean |Δε|")
+    ax2.loglog(step, abs(ds.energy_error).mean("seed") + floor, "C0s--",
+               label="mean |Δ(E_tr,after/E_tr,before)|")  # fmt: skip
+    ax3 = ax2.twinx()
+    ax3.loglog(step, ds.fixed_wall_time.mean("seed"), "k^:", label="wall time")
+    ax3.axhline(float(ds.bounded_wall_time.mean()), color="k", lw=0.6)
+    ax3.set_ylabel("wall time per collision (s); line: bounded search")
+    finish_axes(ax2, "fixed step / fastest period", "error against the bounded search",
+                "errors and cost", fontsize=9)  # fmt: skip
+    fig.suptitle("The thesis' fixed-step contact search against its step", fontsize=10)
+
+
+wide = FIGURE in ("fig_5_6", "bench_spheres_fixed_step")
+fig = plt.figure(figsize=(10 if wide else 7, 4.5), layout="constrained")
 globals()[FIGURE](fig)
 save_figure(fig, snakemake.output[0])  # noqa: F821
