@@ -73,6 +73,11 @@ def figure_pair(stem):
     return [f"{RESULTS}/figures/{stem}.png", f"{RESULTS}/figures/{stem}.pdf"]
 
 
+def scene_file(scene):
+    """The record of one sphere collision of ``spheres.collisions`` (rule spheres_collision)."""
+    return f"{RESULTS}/spheres/collision_{scene}.nc"
+
+
 # --------------------------------------------------------------------------------------
 # Ch. 3: the gas runs and the roles they play in the figures (rules in gas.smk)
 # --------------------------------------------------------------------------------------

@@ -73,10 +73,6 @@ rule spheres_fixed_step:
         "../scripts/spheres_fixed_step.py"
 
 
-def scene_file(scene):
-    return f"{RESULTS}/spheres/collision_{scene}.nc"
-
-
 SPHERES_FIGURE_INPUT = {
     "fig_5_3": [scene_file("harmonic")],
     "fig_5_4": [scene_file("harmonic")],
