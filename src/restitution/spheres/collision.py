@@ -362,7 +362,7 @@ def collide(omega_max, v, *, b=0.0, radii=(1.0, 1.0), n_max=None, sigma=1 / 3,
         minima, world, c1, c2 = _gap_search(pair, t, minima[:, 1:], spheres)
         if minima[0, 0] < -tolerance:  # landed in an overlap: back to the first zero
             overshoots += 1
-            t, minima, world = _bisect_back(pair, spheres, t_prev, t, minima, tolerance)
+            t, minima, world = _back_to_contact(pair, spheres, t_prev, t, minima, tolerance)
         rates = [_gap_rate(pair, spheres, t, m[1:], world) for m in minima]
         g, xi = minima[0, 0], minima[0, 1:]
         if g <= tolerance and rates[0] < 0:
@@ -521,7 +521,7 @@ def _bounded_step(spheres, gaps, rates):
     return max(step, 1e-15)
 
 
-def _bisect_back(pair, spheres, t_lo, t_hi, minima, tolerance):
+def _back_to_contact(pair, spheres, t_lo, t_hi, minima, tolerance):
     """First time in (t_lo, t_hi] with 0 ≤ G ≤ tolerance, bracketing the sign change of G
     (G(t_lo) > 0 > G(t_hi)) by regula falsi with the Illinois modification, which
     converges superlinearly where plain bisection would halve the bracket 30 times.

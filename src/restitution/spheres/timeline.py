@@ -30,10 +30,12 @@ def _segments(record, times):
     return np.searchsorted(record.contact_time.values, times, side="right") - 1
 
 
-def _state(record, sphere, times):
-    """Centre, velocity, spin, frame reference, modes (q, p) and reference time per time."""
+def _state(record, sphere, times, names):
+    """The state variables ``names`` of ``sphere`` (from "centre", "centre_velocity",
+    "spin", "frame", "q", "p") after the last δ-collision before each time, as a dict of
+    arrays (times, …), and that δ-collision's time (0 before the first)."""
     i = sphere - 1
-    seg = _segments(record, times)
+    seg = _segments(record, np.asarray(times, dtype=float))
     after = seg >= 0
     k = np.where(after, seg, 0)
     t_ref = np.where(after, record.contact_time.values[k], 0.0)
@@ -47,8 +49,7 @@ def _state(record, sphere, times):
             later = record[name].values[k, i] if record.sizes["contact"] else start
         return np.where(after.reshape(-1, *([1] * start.ndim)), later, start[None])
 
-    return (pick("centre"), pick("centre_velocity"), pick("spin"), pick("frame"), pick("q"),
-            pick("p"), t_ref)  # fmt: skip
+    return {name: pick(name) for name in names}, t_ref
 
 
 def _free_modes(q, p, mass, omega, dt):
@@ -89,7 +90,8 @@ def timeline(record, times=None, *, points_per_contact=8):
     masses = np.asarray(record.attrs["masses"], dtype=float)
     centres, velocities, energies = [], [], []
     for sphere in (1, 2):
-        centre, vel, spin, _, q, p, t_ref = _state(record, sphere, times)
+        st, t_ref = _state(record, sphere, times, ("centre", "centre_velocity", "spin", "q", "p"))
+        centre, vel, spin, q, p = (st[n] for n in ("centre", "centre_velocity", "spin", "q", "p"))
         dt = times - t_ref
         mass = masses[sphere - 1]
         omega = record[f"omega_{sphere}"].values
@@ -139,20 +141,10 @@ def closest_approach(record):
 def _distance(record, times):
     """Centre distance |R| at ``times``: the centres alone, no modes."""
     times = np.asarray(times, dtype=float)
-    seg = _segments(record, times)
-    after = seg >= 0
-    k = np.where(after, seg, 0)
-    t_ref = np.where(after, record.contact_time.values[k], 0.0)[:, None]
     ends = []
-    for i in range(2):
-        start = record.initial_centre.values[i], record.initial_centre_velocity.values[i]
-        if record.sizes["contact"]:
-            later = record.centre.values[k, i], record.centre_velocity.values[k, i]
-        else:
-            later = start
-        centre = np.where(after[:, None], later[0], start[0])
-        velocity = np.where(after[:, None], later[1], start[1])
-        ends.append(centre + velocity * (times[:, None] - t_ref))
+    for sphere in (1, 2):
+        st, t_ref = _state(record, sphere, times, ("centre", "centre_velocity"))
+        ends.append(st["centre"] + st["centre_velocity"] * (times - t_ref)[:, None])
     return np.linalg.norm(ends[1] - ends[0], axis=1)
 
 
@@ -197,7 +189,8 @@ def surface_at(record, sphere, time, theta, phi):
     modes = mode_set(float(attrs["omega_max"]) / float(attrs["c_t"][i]), n_max=n_max,
                      sigma=float(attrs["sigma"][i]), radius=radius)  # fmt: skip
     t = np.array([float(time)])
-    _, _, spin, frame, q, p, t_ref = _state(record, sphere, t)
+    st, t_ref = _state(record, sphere, t, ("spin", "frame", "q", "p"))
+    spin, frame, q, p = (st[n] for n in ("spin", "frame", "q", "p"))
     q_t, _ = _free_modes(q, p, float(attrs["masses"][i]), record[f"omega_{sphere}"].values,
                          t - t_ref)  # fmt: skip
     theta, phi = np.broadcast_arrays(np.asarray(theta, float), np.asarray(phi, float))
