@@ -49,6 +49,7 @@ import xarray as xr
 
 from . import contact
 from .surface import mode_set
+from .timeline import _rotation, contact_duration, timeline
 
 __all__ = ["collide", "thesis_units"]
 
@@ -77,16 +78,6 @@ def _contract(harmonic, radial, tangential, q, s_coef, t_coef):
     for i in range(q.shape[0]):
         s_coef[harmonic[i]] += q[i] * radial[i]
         t_coef[harmonic[i]] += q[i] * tangential[i]
-
-
-def _rotation(w, dt):
-    """exp(dt w·J): the rotation by the angle |w| dt about w (4.40)."""
-    angle = float(np.linalg.norm(w)) * dt
-    if angle == 0.0:
-        return np.eye(3)
-    k = w / np.linalg.norm(w)
-    kx = np.array([[0.0, -k[2], k[1]], [k[2], 0.0, -k[0]], [-k[1], k[0], 0.0]])
-    return np.eye(3) + math.sin(angle) * kx + (1.0 - math.cos(angle)) * (kx @ kx)
 
 
 class _Sphere:
@@ -401,8 +392,6 @@ def collide(omega_max, v, *, b=0.0, radii=(1.0, 1.0), n_max=None, sigma=1 / 3,
         n_max=-1 if n_max is None else int(n_max), initial_excitation=noise, seed=str(seed),
         model=model, search=search, fixed_step=float(fixed_step), tolerance=float(tolerance),
     ))  # fmt: skip
-    from .timeline import contact_duration, timeline  # the timeline reads this record
-
     ds.attrs["contact_duration"] = contact_duration(ds)
     if record:
         ds = ds.merge(timeline(ds))

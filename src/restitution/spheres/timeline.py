@@ -16,13 +16,25 @@ References
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 import xarray as xr
 
-from .collision import _rotation
 from .surface import mode_set
 
 __all__ = ["closest_approach", "contact_duration", "surface_at", "timeline"]
+
+
+def _rotation(w, dt):
+    """exp(dt w·J): the rotation by the angle |w| dt about w (4.40), the free rigid rotation
+    at constant angular velocity w (the zeroth order (4.32))."""
+    angle = float(np.linalg.norm(w)) * dt
+    if angle == 0.0:
+        return np.eye(3)
+    k = w / np.linalg.norm(w)
+    kx = np.array([[0.0, -k[2], k[1]], [k[2], 0.0, -k[0]], [-k[1], k[0], 0.0]])
+    return np.eye(3) + math.sin(angle) * kx + (1.0 - math.cos(angle)) * (kx @ kx)
 
 
 def _segments(record, times):
