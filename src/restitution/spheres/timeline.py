@@ -71,6 +71,29 @@ def _free_modes(q, p, mass, omega, dt):
     return q * c + p / (mass * w) * s, -q * w * s + p / mass * c
 
 
+#: Times per chunk of :func:`timeline` (memory: chunk × modes per array).
+_CHUNK = 1024
+
+
+def _series(record, sphere, times):
+    """Centre, velocity and energies (translation, rotation, vibrational kinetic and
+    potential) of ``sphere`` at ``times``."""
+    st, t_ref = _state(record, sphere, times, ("centre", "centre_velocity", "spin", "q", "p"))
+    dt = times - t_ref
+    mass = float(record.attrs["masses"][sphere - 1])
+    inertia = 0.4 * mass * float(record.attrs["radii"][sphere - 1]) ** 2
+    omega = record[f"omega_{sphere}"].values
+    q_t, qdot_t = _free_modes(st["q"], st["p"], mass, omega, dt)
+    vel = st["centre_velocity"]
+    energy = np.stack([
+        0.5 * mass * np.sum(vel**2, axis=1),
+        0.5 * inertia * np.sum(st["spin"] ** 2, axis=1),
+        0.5 * mass * np.sum(qdot_t**2, axis=1),
+        0.5 * mass * np.sum((omega * q_t) ** 2, axis=1),
+    ], axis=1)  # fmt: skip
+    return st["centre"] + vel * dt[:, None], vel, energy
+
+
 def timeline(record, times=None, *, points_per_contact=8):
     """The state of both spheres on a time grid, from a record of :func:`collide`.
 
@@ -99,24 +122,14 @@ def timeline(record, times=None, *, points_per_contact=8):
         times = np.union1d(grid, contact_times)
     times = np.asarray(times, dtype=float)
     radii = np.asarray(record.attrs["radii"], dtype=float)
-    masses = np.asarray(record.attrs["masses"], dtype=float)
     centres, velocities, energies = [], [], []
     for sphere in (1, 2):
-        st, t_ref = _state(record, sphere, times, ("centre", "centre_velocity", "spin", "q", "p"))
-        centre, vel, spin, q, p = (st[n] for n in ("centre", "centre_velocity", "spin", "q", "p"))
-        dt = times - t_ref
-        mass = masses[sphere - 1]
-        omega = record[f"omega_{sphere}"].values
-        q_t, qdot_t = _free_modes(q, p, mass, omega, dt)
-        inertia = 0.4 * mass * radii[sphere - 1] ** 2
-        centres.append(centre + vel * dt[:, None])
-        velocities.append(vel)
-        energies.append(np.stack([
-            0.5 * mass * np.sum(vel**2, axis=1),
-            0.5 * inertia * np.sum(spin**2, axis=1),
-            0.5 * mass * np.sum(qdot_t**2, axis=1),
-            0.5 * mass * np.sum((omega * q_t) ** 2, axis=1),
-        ], axis=1))  # fmt: skip
+        # in chunks of times: the modes' arrays are (times, modes)
+        parts = [_series(record, sphere, chunk) for chunk in np.array_split(
+            times, max(1, -(-times.size // _CHUNK)))]  # fmt: skip
+        centres.append(np.concatenate([c for c, _, _ in parts]))
+        velocities.append(np.concatenate([v for _, v, _ in parts]))
+        energies.append(np.concatenate([e for _, _, e in parts]))
     axis = record.initial_centre.sel(sphere=2).values - record.initial_centre.sel(sphere=1).values
     axis = axis / np.linalg.norm(axis)
     distance = np.linalg.norm(centres[1] - centres[0], axis=1)
