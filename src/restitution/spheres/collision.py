@@ -40,6 +40,7 @@ References
 
 from __future__ import annotations
 
+import functools
 import math
 import time
 
@@ -80,6 +81,28 @@ def _contract(harmonic, radial, tangential, q, s_coef, t_coef):
         t_coef[harmonic[i]] += q[i] * tangential[i]
 
 
+@numba.njit(cache=True, nogil=True)
+def _contract_free(dt, q, p, mass, omega, harmonic, radial, tangential, s_coef, t_coef,
+                   s_rate, t_rate):  # fmt: skip
+    """S, T and their rates at time dt after the state (q, p), each mode a free oscillator
+    q(t) = q cos ωt + p/(Mω) sin ωt, contracted over the overtones l (no arrays per mode)."""
+    s_coef[:] = 0.0
+    t_coef[:] = 0.0
+    s_rate[:] = 0.0
+    t_rate[:] = 0.0
+    for i in range(q.shape[0]):
+        w = omega[i]
+        c, s = math.cos(w * dt), math.sin(w * dt)
+        v = p[i] / mass
+        qt = q[i] * c + v / w * s
+        qdot = v * c - q[i] * w * s
+        h = harmonic[i]
+        s_coef[h] += qt * radial[i]
+        t_coef[h] += qt * tangential[i]
+        s_rate[h] += qdot * radial[i]
+        t_rate[h] += qdot * tangential[i]
+
+
 class _Sphere:
     """One sphere's free motion, its modes and the bounds on how fast its surface moves."""
 
@@ -107,6 +130,7 @@ class _Sphere:
         self.velocity = np.zeros(3)
         self.frame = np.eye(3)
         self.spin = np.zeros(3)  # angular velocity
+        self._bounds = None
 
     # -- free motion -----------------------------------------------------------------
     def modes_at(self, t):
@@ -121,6 +145,8 @@ class _Sphere:
         return self.centre + self.velocity * (t - self.t_ref)
 
     def frame_at(self, t):
+        if not self.spin.any():  # head-on: no rotation to compose
+            return self.frame
         return _rotation(self.spin, t - self.t_ref) @ self.frame
 
     def advance(self, t):
@@ -138,12 +164,23 @@ class _Sphere:
         c2 = self.q**2 + (self.p / (self.mass * w)) ** 2
         return np.sqrt(np.bincount(self.group, weights=c2, minlength=self.n_groups))
 
+    def kick(self, velocity, spin, p):
+        """Set the velocities and mode momenta a δ-collision leaves (at ``t_ref``)."""
+        self.velocity, self.spin, self.p = velocity, spin, p
+        self._bounds = None
+
     def bounds(self):
         """Largest displacement, its speed and acceleration anywhere on the surface.
 
         Sums over the groups of |c|₂ ω^k times the group bound: every mode at its largest
-        value in phase, so they hold at all times until the next δ-collision.
+        value in phase, so they hold at all times until the next δ-collision (and are
+        computed once per δ-collision: the free motion keeps every |c|).
         """
+        if self._bounds is None:
+            self._bounds = self._compute_bounds()
+        return self._bounds
+
+    def _compute_bounds(self):
         if not len(self.modes):
             return 0.0, 0.0, 0.0
         c = self.amplitudes()
@@ -195,11 +232,20 @@ class _Pair:
             surf = sphere.surface
             surf.axes[:] = world @ frame  # rows: ê, e₁, e₂ in body coordinates
             surf.offset[:] = world @ (centre - c1)
-            q, _ = sphere.modes_at(t)
+            surf.motion[:3] = world @ sphere.velocity
+            surf.motion[3:] = world @ sphere.spin
             if len(sphere.modes):
-                _contract(sphere.harmonic, sphere.radial, sphere.tangential, q, surf.s_coef,
-                          surf.t_coef)  # fmt: skip
+                _contract_free(t - sphere.t_ref, sphere.q, sphere.p, sphere.mass, sphere.omega,
+                               sphere.harmonic, sphere.radial, sphere.tangential, surf.s_coef,
+                               surf.t_coef, surf.s_rate, surf.t_rate)  # fmt: skip
         return world, c1, c2
+
+
+@functools.lru_cache(maxsize=8)
+def _mode_set(omega_max, n_max, sigma, radius):
+    """:func:`.mode_set`, built once per set of parameters (the roots and radial functions
+    cost about a second at Ω₂₅; the simulator only reads the mode set)."""
+    return mode_set(omega_max, n_max=n_max, sigma=sigma, radius=radius)
 
 
 def _check_pair(name, value):
@@ -314,10 +360,8 @@ def collide(omega_max, v, *, b=0.0, radii=(1.0, 1.0), n_max=None, sigma=1 / 3,
     rng = np.random.default_rng(seed)
     spheres = []
     for i in range(2):
-        if omega_max > 0:
-            modes = mode_set(omega_max / c_t[i], n_max=n_max, sigma=sigma[i], radius=radii[i])
-        else:
-            modes = mode_set(1e-9, sigma=sigma[i], radius=radii[i])  # no modes
+        modes = _mode_set(omega_max / c_t[i] if omega_max > 0 else 1e-9,  # 1e-9: no modes
+                          n_max, sigma[i], radii[i])  # fmt: skip
         sphere = _Sphere(modes, masses[i], c_t[i], +1.0 if i == 0 else -1.0)
         w = np.where(sphere.omega > 0, sphere.omega, 1.0)
         sphere.q = noise * rng.standard_normal(len(modes))
@@ -345,18 +389,17 @@ def collide(omega_max, v, *, b=0.0, radii=(1.0, 1.0), n_max=None, sigma=1 / 3,
     normal0 = None
     rows = []
     t, t_prev, steps, overshoots = 0.0, 0.0, 0, 0
-    minima = np.zeros((1, 3))
+    minima = np.zeros((1, 4))
     while steps < max_steps:
         steps += 1
         if progress is not None and steps % 500 == 0:
             progress(steps, t, len(rows), float(minima[0, 0]))
-        minima, world, c1, c2 = _gap_search(pair, t, minima[:, 1:], spheres)
+        minima, world, c1, c2 = _gap_search(pair, t, minima[:, 1:3], spheres)
         if minima[0, 0] < -tolerance:  # landed in an overlap: back to the first zero
             overshoots += 1
             t, minima, world = _back_to_contact(pair, spheres, t_prev, t, minima, tolerance)
-        rates = [_gap_rate(pair, spheres, t, m[1:], world) for m in minima]
-        g, xi = minima[0, 0], minima[0, 1:]
-        if g <= tolerance and rates[0] < 0:
+        g, xi, rate = minima[0, 0], minima[0, 1:3], minima[0, 3]
+        if g <= tolerance and rate < 0:
             row = _delta_collision(spheres, pair, t, xi, world, mu)
             if normal0 is None:
                 normal0 = world[0].copy()
@@ -373,7 +416,7 @@ def collide(omega_max, v, *, b=0.0, radii=(1.0, 1.0), n_max=None, sigma=1 / 3,
         if search == "fixed":
             t = t + fixed_dt
             continue
-        t = t + _bounded_step(spheres, minima[:, 0], rates)
+        t = t + _bounded_step(spheres, minima[:, 0], minima[:, 3])
     else:
         raise RuntimeError(f"no end of the collision within max_steps = {max_steps}")
 
@@ -403,37 +446,22 @@ def collide(omega_max, v, *, b=0.0, radii=(1.0, 1.0), n_max=None, sigma=1 / 3,
 
 
 def _gap_search(pair, t, starts, spheres):
-    """Local minima of g at time ``t``, lowest first: rows (g, ξ₁, ξ₂).
+    """Local minima of g at time ``t``, lowest first: rows (G, ξ₁, ξ₂, dG/dt).
 
     Descends from ``starts`` (the previous minima) and from the best points of a polar
-    grid over the contact cap, and keeps the distinct minima.
+    grid over the contact cap (:func:`.contact.find_minima`).
     """
     world, c1, c2 = pair.set_time(t)
     s1, s2 = (s.surface for s in spheres)
     undeformed = float(np.linalg.norm(c2 - c1)) - spheres[0].radius - spheres[1].radius
     amp = sum(s.bounds()[0] for s in spheres)
-    g0 = float(np.nanmin(contact.gap_grid(s1, s2, starts)))
-    cap = contact.contact_cap(g0, undeformed, amp, (spheres[0].radius, spheres[1].radius))
-    grid = _CAP_GRID * cap
-    values = contact.gap_grid(s1, s2, grid)
-    chosen = []
-    for k in np.argsort(values):
-        if not np.isfinite(values[k]) or len(chosen) == _GRID_STARTS:
-            break
-        if all(np.hypot(*(grid[k] - grid[j])) > 0.3 * cap for j in chosen):
-            chosen.append(k)
-    found, n_eval = contact.minimise_gap(s1, s2, np.concatenate([starts, grid[chosen]]),
-                                         pair.inverse_curvature)  # fmt: skip
-    pair.evaluations += n_eval + len(starts) + len(grid)
-    found = found[np.isfinite(found[:, 0])]
-    found = found[np.argsort(found[:, 0])]
-    minima = []
-    for row in found:
-        if all(np.hypot(*(row[1:] - m[1:])) > 1e-6 * max(cap, 1e-6) for m in minima):
-            minima.append(row)
-    if not minima:
+    minima, n_eval = contact.find_minima(s1, s2, np.ascontiguousarray(starts), _CAP_GRID,
+                                         pair.inverse_curvature, undeformed, amp,
+                                         _GRID_STARTS, _KEEP_MINIMA)  # fmt: skip
+    pair.evaluations += n_eval
+    if not len(minima):
         raise RuntimeError(f"gap evaluation failed at t = {t:.6g}")
-    return np.array(minima[:_KEEP_MINIMA]), world, c1, c2
+    return minima, world, c1, c2
 
 
 def _polar_grid(rings, per_ring):
@@ -450,37 +478,12 @@ _GRID_STARTS = 4
 _KEEP_MINIMA = 6
 
 
-def _material_velocity(sphere, t, theta, phi, point):
-    """World velocity of the material point of ``sphere`` at body angles (θ, φ)."""
-    _, qdot = sphere.modes_at(t)
-    surf = sphere.surface
-    sdot, tdot = np.zeros_like(surf.s_coef), np.zeros_like(surf.t_coef)
-    if len(sphere.modes):
-        _contract(sphere.harmonic, sphere.radial, sphere.tangential, qdot, sdot, tdot)
-    vib = contact.body_velocity(surf, sdot, tdot, theta, phi)
-    centre = sphere.centre_at(t)
-    return sphere.velocity + np.cross(sphere.spin, point - centre) + sphere.frame_at(t) @ vib
-
-
 def _surface_point(sphere, t, theta, phi):
     """World position, and the two tangents, of the material point at (θ, φ)."""
     out = np.empty((3, 3))
     contact.body_point(sphere.surface, theta, phi, out)
     frame = sphere.frame_at(t)
     return sphere.centre_at(t) + frame @ out[0], frame @ out[1], frame @ out[2]
-
-
-def _gap_rate(pair, spheres, t, xi, world):
-    """dG/dt at the minimiser: the rate of h₂ − h₁ at fixed ξ (the envelope theorem)."""
-    work = np.empty((3, 3))
-    rates = []
-    for sphere in spheres:
-        h, d1, d2 = contact.height(sphere.surface, xi[0], xi[1], work)
-        theta, phi = sphere.surface.angles
-        point, _, _ = _surface_point(sphere, t, theta, phi)
-        vel = _material_velocity(sphere, t, theta, phi, point)
-        rates.append(world[0] @ vel - d1 * (world[1] @ vel) - d2 * (world[2] @ vel))
-    return rates[1] - rates[0]
 
 
 def _bounded_step(spheres, gaps, rates):
@@ -511,34 +514,38 @@ def _bounded_step(spheres, gaps, rates):
 
 
 def _back_to_contact(pair, spheres, t_lo, t_hi, minima, tolerance):
-    """First time in (t_lo, t_hi] with 0 ≤ G ≤ tolerance, bracketing the sign change of G
-    (G(t_lo) > 0 > G(t_hi)) by regula falsi with the Illinois modification, which
-    converges superlinearly where plain bisection would halve the bracket 30 times.
-    Every evaluation descends from the minima found at both ends, so that G is the same
-    function of time throughout.
+    """First time in (t_lo, t_hi] at which the surfaces touch while approaching,
+    0 ≤ G ≤ ``tolerance`` and dG/dt < 0, given G(t_lo) ≥ 0 > G(t_hi).
+
+    Regula falsi with the Illinois modification (superlinear where plain bisection
+    would halve the bracket 30 times), and bisection while the low end still touches:
+    just after a δ-collision G(t_lo) ≈ 0 and the surfaces recede there, so a secant
+    would only find that same receding contact again. A touching but receding point
+    moves the low end up. Every evaluation descends from the minima found at both ends,
+    so that G is the same function of time throughout.
     """
-    starts = minima[:, 1:]
+    starts = minima[:, 1:3]
     g_lo, _, _, _ = _gap_search(pair, t_lo, starts, spheres)
     g_lo = float(g_lo[0, 0])
     g_hi = float(minima[0, 0])
     side = 0
     for _ in range(200):
-        if g_lo > 0 > g_hi and t_hi - t_lo > 1e-12 * max(1.0, t_hi):
+        if g_lo > tolerance and t_hi - t_lo > 1e-12 * max(1.0, t_hi):
             t_mid = t_hi - g_hi * (t_hi - t_lo) / (g_hi - g_lo)
             if not t_lo < t_mid < t_hi:
                 t_mid = 0.5 * (t_lo + t_hi)
         else:
             t_mid = 0.5 * (t_lo + t_hi)
         found, world, _, _ = _gap_search(pair, t_mid, starts, spheres)
-        starts = np.concatenate([found[:, 1:], minima[:, 1:]])[: 2 * _KEEP_MINIMA]
-        g = float(found[0, 0])
+        starts = np.concatenate([found[:, 1:3], minima[:, 1:3]])[: 2 * _KEEP_MINIMA]
+        g, rate = float(found[0, 0]), float(found[0, 3])
         if g < 0:
             t_hi, g_hi = t_mid, g
             if side == -1:
                 g_lo *= 0.5  # Illinois: the stale end's weight halved
             side = -1
         else:
-            if g <= tolerance:
+            if g <= tolerance and rate < 0:
                 return t_mid, found, world
             t_lo, g_lo = t_mid, g
             if side == 1:
@@ -589,9 +596,9 @@ def _delta_collision(spheres, pair, t, xi, world, mu):
     for i, sphere in enumerate(spheres):
         sign = -1.0 if i == 0 else 1.0
         w, arm = coupling[i]
-        sphere.velocity = sphere.velocity + sign * impulse * n / sphere.mass
-        sphere.spin = sphere.spin + sign * np.cross(arm, impulse * n) / sphere.inertia  # (4.21)
-        sphere.p = sphere.p + sign * impulse * w  # (4.33)
+        sphere.kick(sphere.velocity + sign * impulse * n / sphere.mass,
+                    sphere.spin + sign * np.cross(arm, impulse * n) / sphere.inertia,  # (4.21)
+                    sphere.p + sign * impulse * w)  # (4.33)
     u_after = np.zeros(3)
     for i, sphere in enumerate(spheres):
         sign = -1.0 if i == 0 else 1.0

@@ -42,7 +42,8 @@ import numpy as np
 
 from .surface import legendre_fill, legendre_tables
 
-__all__ = ["Surface", "contact_cap", "gap_at", "minimise_gap", "surface_bundle"]
+__all__ = ["Surface", "contact_cap", "find_minima", "gap_at", "gap_rate", "height_rate",
+           "minimise_gap", "surface_bundle"]
 
 
 class Surface(NamedTuple):
@@ -55,6 +56,12 @@ class Surface(NamedTuple):
     #: Coefficients of S and T per harmonic (n, m): Σ_l q U(1), Σ_l q V(1), lengths.
     s_coef: np.ndarray
     t_coef: np.ndarray
+    #: Their rates of change, Σ_l q̇ U(1), Σ_l q̇ V(1).
+    s_rate: np.ndarray
+    t_rate: np.ndarray
+    #: The rigid motion in the contact frame: the centre's velocity, then the angular
+    #: velocity (components along ê, e₁, e₂).
+    motion: np.ndarray
     #: Rows ê, e₁, e₂ of the contact frame, in the sphere's body frame.
     axes: np.ndarray
     #: ê·(C − C₁), e₁·(C − C₁), e₂·(C − C₁).
@@ -74,12 +81,13 @@ def surface_bundle(n_max, radius, side):
     """A :class:`Surface` with zero deformation and an identity frame."""
     n_max = int(n_max)
     nh = (n_max + 1) ** 2
-    return Surface(n_max, float(radius), float(side), np.zeros(nh), np.zeros(nh), np.eye(3),
-                   np.zeros(3), np.zeros((n_max + 1, n_max + 1)), np.zeros((nh, 6)),
-                   np.zeros(2), *legendre_tables(n_max))  # fmt: skip
+    return Surface(n_max, float(radius), float(side), np.zeros(nh), np.zeros(nh), np.zeros(nh),
+                   np.zeros(nh), np.zeros(6), np.eye(3), np.zeros(3),
+                   np.zeros((n_max + 1, n_max + 1)), np.zeros((nh, 6)), np.zeros(2),
+                   *legendre_tables(n_max))  # fmt: skip
 
 
-@numba.njit(cache=True, nogil=True, fastmath=True)
+@numba.njit(cache=True, nogil=True)
 def _sums(s, theta, phi, sc, tc):
     """Σ sc Y, ∂θ, ∂φ and Σ tc ∂θY, ∂φY, ∂θθY, ∂θφY, ∂φφY over all harmonics at (θ, φ).
 
@@ -171,7 +179,7 @@ def height(s, x1, x2, work):
     """h(ξ) and ∂h/∂ξ₁, ∂h/∂ξ₂ of surface ``s`` above ξ = (x1, x2); NaN if not found.
 
     Newton's method on the two transverse coordinates of p(θ, φ) from the undeformed
-    sphere's angles; the solution is left in ``s.angles``.
+    sphere's angles, to ~1e-16; the solution is left in ``s.angles``.
     """
     axes, off = s.axes, s.offset
     d1, d2 = x1 - off[1], x2 - off[2]
@@ -182,7 +190,6 @@ def height(s, x1, x2, work):
     bz = z * axes[0, 2] + d1 * axes[1, 2] + d2 * axes[2, 2]
     theta = math.acos(max(-1.0, min(1.0, bz / math.sqrt(bx * bx + by * by + bz * bz))))
     phi = math.atan2(by, bx)
-    ok = False
     for _ in range(30):
         body_point(s, theta, phi, work)
         f1 = _dot(axes, 1, work[0]) + off[1] - x1
@@ -194,24 +201,24 @@ def height(s, x1, x2, work):
             return math.nan, math.nan, math.nan
         dth = (j22 * f1 - j12 * f2) / det
         dph = (-j21 * f1 + j11 * f2) / det
+        ht, hp = _dot(axes, 0, work[1]), _dot(axes, 0, work[2])
+        if abs(dth) + abs(dph) < _NEWTON_LAST:
+            # Newton converges quadratically: the angles after this last step are exact
+            # to ~|Δ|² (rounding), and h at them follows from the tangents here to the
+            # same order, which saves the evaluation there. The gradient keeps an error
+            # ~|Δ| relative, which moves the minimiser by ~|Δ| |∇h| and G by its square.
+            s.angles[0] = theta - dth
+            s.angles[1] = phi - dph
+            return (_dot(axes, 0, work[0]) + off[0] - ht * dth - hp * dph,
+                    (ht * j22 - hp * j21) / det, (-ht * j12 + hp * j11) / det)  # fmt: skip
         theta -= dth
         phi -= dph
-        if abs(dth) + abs(dph) < 1e-13:
-            ok = True
-            break
-    if not ok:
-        return math.nan, math.nan, math.nan
-    body_point(s, theta, phi, work)
-    j11, j12 = _dot(axes, 1, work[1]), _dot(axes, 1, work[2])
-    j21, j22 = _dot(axes, 2, work[1]), _dot(axes, 2, work[2])
-    det = j11 * j22 - j12 * j21
-    if det == 0.0:
-        return math.nan, math.nan, math.nan
-    ht, hp = _dot(axes, 0, work[1]), _dot(axes, 0, work[2])
-    s.angles[0] = theta
-    s.angles[1] = phi
-    return (_dot(axes, 0, work[0]) + off[0], (ht * j22 - hp * j21) / det,
-            (-ht * j12 + hp * j11) / det)  # fmt: skip
+    return math.nan, math.nan, math.nan
+
+
+#: Newton's last step on the angles of :func:`height` (radians): its square is below
+#: the rounding of a point on the unit sphere.
+_NEWTON_LAST = 1e-8
 
 
 @numba.njit(cache=True, nogil=True)
@@ -233,6 +240,58 @@ def gap_grid(s1, s2, points):
 
 
 @numba.njit(cache=True, nogil=True)
+def _descend(s1, s2, x1, x2, h11, h12, h22, known, n_known, near, work):
+    """One BFGS descent of g from ξ = (x1, x2), starting with the inverse Hessian
+    (h11, h12, h22).
+
+    Stops when the predicted further decrease is below 1e-17 or when eight halvings of
+    the step find no decrease (the rounding floor of g), or, returning ``aborted``, as
+    soon as the iterate comes within ``near`` of one of the first ``n_known`` rows
+    (g, ξ₁, ξ₂) of ``known`` with a gap no lower: it is then on its way to that minimum.
+    Returns g, ξ₁, ξ₂, the final inverse Hessian, the evaluations and ``aborted``.
+    """
+    g, g1, g2 = gap_at(s1, s2, x1, x2, work)
+    evaluations = 1
+    if not math.isfinite(g):
+        return math.nan, x1, x2, h11, h12, h22, evaluations, False
+    for _ in range(100):
+        for j in range(n_known):
+            if g >= known[j, 0] and math.hypot(x1 - known[j, 1], x2 - known[j, 2]) < near:
+                return g, x1, x2, h11, h12, h22, evaluations, True
+        d1 = -(h11 * g1 + h12 * g2)
+        d2 = -(h12 * g1 + h22 * g2)
+        slope = g1 * d1 + g2 * d2
+        if -slope < 2e-17:
+            break
+        step = 1.0
+        accepted = False
+        for _ in range(9):
+            n1, n2 = x1 + step * d1, x2 + step * d2
+            gn, gn1, gn2 = gap_at(s1, s2, n1, n2, work)
+            evaluations += 1
+            if math.isfinite(gn) and gn <= g + 1e-4 * step * slope:
+                accepted = True
+                break
+            step *= 0.5
+        if not accepted:
+            break
+        sx1, sx2 = n1 - x1, n2 - x2
+        y1, y2 = gn1 - g1, gn2 - g2
+        sy = sx1 * y1 + sx2 * y2
+        if sy > 1e-300:
+            # BFGS update of the inverse Hessian
+            hy1 = h11 * y1 + h12 * y2
+            hy2 = h12 * y1 + h22 * y2
+            yhy = y1 * hy1 + y2 * hy2
+            c = (sy + yhy) / (sy * sy)
+            h11 += c * sx1 * sx1 - (hy1 * sx1 + sx1 * hy1) / sy
+            h12 += c * sx1 * sx2 - (hy1 * sx2 + sx1 * hy2) / sy
+            h22 += c * sx2 * sx2 - (hy2 * sx2 + sx2 * hy2) / sy
+        x1, x2, g, g1, g2 = n1, n2, gn, gn1, gn2
+    return g, x1, x2, h11, h12, h22, evaluations, False
+
+
+@numba.njit(cache=True, nogil=True)
 def minimise_gap(s1, s2, starts, inverse_curvature):
     """BFGS descents of g from each row of ``starts``: rows (g, ξ₁, ξ₂) and the evaluations.
 
@@ -242,58 +301,142 @@ def minimise_gap(s1, s2, starts, inverse_curvature):
     """
     work = np.empty((3, 3))
     out = np.full((starts.shape[0], 3), np.nan)
+    none = np.empty((0, 3))
     evaluations = 0
     for k in range(starts.shape[0]):
-        x1, x2 = starts[k, 0], starts[k, 1]
-        g, g1, g2 = gap_at(s1, s2, x1, x2, work)
-        evaluations += 1
-        if not math.isfinite(g):
-            continue
-        h11, h12, h22 = inverse_curvature, 0.0, inverse_curvature
-        for _ in range(100):
-            d1 = -(h11 * g1 + h12 * g2)
-            d2 = -(h12 * g1 + h22 * g2)
-            slope = g1 * d1 + g2 * d2
-            if -slope < 2e-17:
-                break
-            step = 1.0
-            accepted = False
-            for _ in range(9):
-                n1, n2 = x1 + step * d1, x2 + step * d2
-                gn, gn1, gn2 = gap_at(s1, s2, n1, n2, work)
-                evaluations += 1
-                if math.isfinite(gn) and gn <= g + 1e-4 * step * slope:
-                    accepted = True
-                    break
-                step *= 0.5
-            if not accepted:
-                break
-            sx1, sx2 = n1 - x1, n2 - x2
-            y1, y2 = gn1 - g1, gn2 - g2
-            sy = sx1 * y1 + sx2 * y2
-            if sy > 1e-300:
-                # BFGS update of the inverse Hessian
-                hy1 = h11 * y1 + h12 * y2
-                hy2 = h12 * y1 + h22 * y2
-                yhy = y1 * hy1 + y2 * hy2
-                c = (sy + yhy) / (sy * sy)
-                h11 += c * sx1 * sx1 - (hy1 * sx1 + sx1 * hy1) / sy
-                h12 += c * sx1 * sx2 - (hy1 * sx2 + sx1 * hy2) / sy
-                h22 += c * sx2 * sx2 - (hy2 * sx2 + sx2 * hy2) / sy
-            x1, x2, g, g1, g2 = n1, n2, gn, gn1, gn2
-        out[k, 0], out[k, 1], out[k, 2] = g, x1, x2
+        c = inverse_curvature
+        g, x1, x2, _, _, _, n, _ = _descend(s1, s2, starts[k, 0], starts[k, 1], c, 0.0, c,
+                                            none, 0, 0.0, work)  # fmt: skip
+        evaluations += n
+        if math.isfinite(g):
+            out[k, 0], out[k, 1], out[k, 2] = g, x1, x2
     return out, evaluations
 
 
+@numba.njit(cache=True, nogil=True)
 def contact_cap(gap, undeformed_gap, amplitude, radii):
     """Radius in ξ of the region where the spheres can touch, given a gap found.
 
     Outside it the undeformed surfaces are further apart than ``gap`` plus the largest
     displacement of both (``amplitude``), so no point there can be closer: with
     1/R = 1/R₁ + 1/R₂ the undeformed vertical gap at |ξ| = ρ is at least
-    ``undeformed_gap`` + ρ²/(2R).
+    ``undeformed_gap`` + ρ²/(2R). An unknown (NaN) gap gives the largest cap.
     """
     r1, r2 = radii
     reduced = r1 * r2 / (r1 + r2)
+    largest = 0.9 * min(r1, r2)
+    if not math.isfinite(gap):
+        return largest
     room = max(gap - undeformed_gap + 2.0 * amplitude, 0.0)
-    return min(math.sqrt(2.0 * reduced * room), 0.9 * min(r1, r2))
+    return min(math.sqrt(2.0 * reduced * room), largest)
+
+
+@numba.njit(cache=True, nogil=True)
+def height_rate(s, x1, x2, work):
+    """∂h/∂t at fixed ξ: the ê-velocity of the surface point above ξ less ∇h times its
+    transverse velocity, from the rigid motion (``s.motion``) and the modes' rates
+    (``s.s_rate``, ``s.t_rate``). NaN if the point is not found."""
+    h, d1, d2 = height(s, x1, x2, work)
+    if not math.isfinite(h):
+        return math.nan
+    vib = body_velocity(s, s.s_rate, s.t_rate, s.angles[0], s.angles[1])
+    axes, off, mo = s.axes, s.offset, s.motion
+    arm0, arm1, arm2 = h - off[0], x1 - off[1], x2 - off[2]  # from the centre
+    v0 = mo[0] + mo[4] * arm2 - mo[5] * arm1 + _dot(axes, 0, vib)
+    v1 = mo[1] + mo[5] * arm0 - mo[3] * arm2 + _dot(axes, 1, vib)
+    v2 = mo[2] + mo[3] * arm1 - mo[4] * arm0 + _dot(axes, 2, vib)
+    return v0 - d1 * v1 - d2 * v2
+
+
+@numba.njit(cache=True, nogil=True)
+def gap_rate(s1, s2, x1, x2):
+    """dG/dt at a minimiser ξ of g: by the envelope theorem the rate of h₂ − h₁ at fixed ξ."""
+    work = np.empty((3, 3))
+    return height_rate(s2, x1, x2, work) - height_rate(s1, x1, x2, work)
+
+
+@numba.njit(cache=True, nogil=True)
+def _is_new(rows, n_rows, x1, x2, distinct):
+    for j in range(n_rows):
+        if math.hypot(x1 - rows[j, 1], x2 - rows[j, 2]) <= distinct:
+            return False
+    return True
+
+
+@numba.njit(cache=True, nogil=True)
+def find_minima(s1, s2, starts, unit_grid, inverse_curvature, undeformed_gap, amplitude,
+                grid_starts, keep):  # fmt: skip
+    """Local minima of g at the surfaces' present state, lowest first.
+
+    Descends from ``starts``, rows (ξ₁, ξ₂): the previous minima (each descent starts
+    from the undeformed inverse Hessian ``inverse_curvature``: the one a previous descent
+    ended with is long along the flat directions of a flattened contact and throws the
+    first step far). Then from the ``grid_starts`` best points, at least 0.3 cap
+    apart, of ``unit_grid`` scaled to the contact cap (:func:`contact_cap` of the least
+    gap at the starts, ``undeformed_gap`` and the modes' largest displacement
+    ``amplitude``); a descent from the grid stops once it comes within 0.05 cap of a
+    minimum already found (it would end there). Keeps up to ``keep`` distinct minima.
+
+    Returns rows (G, ξ₁, ξ₂, dG/dt), lowest G first, and the number of evaluations of g.
+    """
+    work = np.empty((3, 3))
+    n_starts = starts.shape[0]
+    found = np.full((n_starts + grid_starts, 3), np.nan)
+    n_found = 0
+    evaluations = 0
+    g0 = math.inf
+    c = inverse_curvature
+    for k in range(n_starts):
+        g, x1, x2, _, _, _, n, _ = _descend(s1, s2, starts[k, 0], starts[k, 1], c, 0.0, c,
+                                            found, 0, 0.0, work)  # fmt: skip
+        evaluations += n
+        if math.isfinite(g):
+            found[n_found] = (g, x1, x2)
+            n_found += 1
+            g0 = min(g0, g)
+    if g0 == math.inf:
+        g0 = math.nan
+    cap = contact_cap(g0, undeformed_gap, amplitude, (s1.radius, s2.radius))
+    grid = unit_grid * cap
+    values = gap_grid(s1, s2, grid)
+    evaluations += grid.shape[0]
+    chosen = np.empty(grid_starts, dtype=np.int64)
+    n_chosen = 0
+    for k in np.argsort(values):
+        if not math.isfinite(values[k]) or n_chosen == grid_starts:
+            break
+        far = True
+        for j in range(n_chosen):
+            i = chosen[j]
+            if math.hypot(grid[k, 0] - grid[i, 0], grid[k, 1] - grid[i, 1]) <= 0.3 * cap:
+                far = False
+                break
+        if far:
+            chosen[n_chosen] = k
+            n_chosen += 1
+    for j in range(n_chosen):
+        k = chosen[j]
+        g, x1, x2, _, _, _, n, aborted = _descend(s1, s2, grid[k, 0], grid[k, 1], c, 0.0, c,
+                                                  found, n_found, _GRID_NEAR * cap,
+                                                  work)  # fmt: skip
+        evaluations += n
+        if math.isfinite(g) and not aborted:
+            found[n_found] = (g, x1, x2)
+            n_found += 1
+    order = np.argsort(found[:n_found, 0])
+    out = np.empty((keep, 4))
+    n_out = 0
+    distinct = 1e-6 * max(cap, 1e-6)
+    for k in order:
+        if n_out == keep:
+            break
+        if _is_new(out, n_out, found[k, 1], found[k, 2], distinct):
+            out[n_out, :3] = found[k]
+            out[n_out, 3] = gap_rate(s1, s2, found[k, 1], found[k, 2])
+            n_out += 1
+    return out[:n_out], evaluations
+
+
+#: A descent from the grid that comes this close to a known minimum, in units of the
+#: contact cap, is taken to end there.
+_GRID_NEAR = 0.05

@@ -32,6 +32,7 @@ References
 
 from __future__ import annotations
 
+import functools
 import math
 
 import numba
@@ -55,7 +56,13 @@ def legendre_tables(n_max):
 
     P̄_n^m = a_nm (x P̄_{n−1}^m − b_nm P̄_{n−2}^m) and
     ∂θP̄_n^m = (n x P̄_n^m − d_nm P̄_{n−1}^m)/sin θ, so that a point costs multiply-adds.
+    Returns fresh copies of (a, b, d).
     """
+    return tuple(table.copy() for table in _legendre_tables(int(n_max)))
+
+
+@functools.lru_cache(maxsize=16)
+def _legendre_tables(n_max):
     a = np.zeros((n_max + 1, n_max + 1))
     b = np.zeros((n_max + 1, n_max + 1))
     d = np.zeros((n_max + 1, n_max + 1))
