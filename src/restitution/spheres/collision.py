@@ -596,9 +596,11 @@ def _delta_collision(spheres, pair, t, xi, world, mu):
     for i, sphere in enumerate(spheres):
         sign = -1.0 if i == 0 else 1.0
         w, arm = coupling[i]
-        sphere.kick(sphere.velocity + sign * impulse * n / sphere.mass,
-                    sphere.spin + sign * np.cross(arm, impulse * n) / sphere.inertia,  # (4.21)
-                    sphere.p + sign * impulse * w)  # (4.33)
+        sphere.kick(
+            sphere.velocity + sign * impulse * n / sphere.mass,
+            sphere.spin + sign * np.cross(arm, impulse * n) / sphere.inertia,  # (4.21)
+            sphere.p + sign * impulse * w,
+        )  # (4.33)
     u_after = np.zeros(3)
     for i, sphere in enumerate(spheres):
         sign = -1.0 if i == 0 else 1.0

@@ -42,8 +42,16 @@ import numpy as np
 
 from .surface import legendre_fill, legendre_tables
 
-__all__ = ["Surface", "contact_cap", "find_minima", "gap_at", "gap_rate", "height_rate",
-           "minimise_gap", "surface_bundle"]
+__all__ = [
+    "Surface",
+    "contact_cap",
+    "find_minima",
+    "gap_at",
+    "gap_rate",
+    "height_rate",
+    "minimise_gap",
+    "surface_bundle",
+]
 
 
 class Surface(NamedTuple):
