@@ -180,6 +180,19 @@ def test_surface_derivatives_and_displacement():
         np.testing.assert_allclose(ref, fd / (2 * eps), atol=1e-8)
 
 
+@pytest.mark.parametrize("kind", ["spheroidal", "toroidal"])
+def test_displacement_along_a_direction_is_the_projection(kind):
+    """The one-pass coupling n·u_ν of a δ-collision equals the full displacement projected."""
+    ms = mode_set(12.0, sigma=SIGMA, kind=kind)
+    direction = np.array([0.3, -0.5, 0.8])
+    for theta, phi in ((1.1, 0.4), (2.9, -2.5)):
+        full = ms.displacement(np.array([theta]), np.array([phi]))[0] @ direction
+        np.testing.assert_allclose(ms.displacement_along(theta, phi, direction), full,
+                                   rtol=0, atol=1e-13)  # fmt: skip
+    with pytest.raises(ValueError, match="poles"):
+        ms.displacement_along(0.0, 0.0, direction)
+
+
 def test_speed_ratio_and_bad_input():
     assert speed_ratio(1 / 3) == pytest.approx(0.5)
     for kwargs, match in (({"sigma": 0.5}, "sigma"), ({"radius": 0.0}, "radius"),

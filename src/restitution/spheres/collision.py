@@ -201,11 +201,11 @@ class _Sphere:
                 0.5 * self.mass * float(qdot @ qdot),
                 0.5 * self.mass * float(np.sum((self.omega * q) ** 2)))  # fmt: skip
 
-    def mode_directions(self, theta, phi):
-        """Every mode's displacement at body angles (θ, φ), world frame, shape (modes, 3)."""
+    def couplings(self, theta, phi, normal):
+        """n·T u_ν(X') of every mode at body angles (θ, φ) for a world normal n (4.33)."""
         if not len(self.modes):
-            return np.zeros((0, 3))
-        return self.modes.displacement(np.array([theta]), np.array([phi]))[0] @ self.frame.T
+            return np.zeros(0)
+        return self.modes.displacement_along(theta, phi, self.frame.T @ normal)
 
 
 class _Pair:
@@ -223,9 +223,9 @@ class _Pair:
         e /= np.linalg.norm(e)
         # transverse axes: e₂ along the world z (the rotation axis of the oblique scenes)
         helper = np.array([0.0, 0.0, 1.0]) if abs(e[2]) < 0.9 else np.array([1.0, 0.0, 0.0])
-        e1 = np.cross(helper, e)
+        e1 = _cross(helper, e)
         e1 /= np.linalg.norm(e1)
-        e2 = np.cross(e, e1)
+        e2 = _cross(e, e1)
         world = np.stack([e, e1, e2])
         for sphere, centre in zip(self.spheres, (c1, c2), strict=True):
             frame = sphere.frame_at(t)
@@ -239,6 +239,12 @@ class _Pair:
                                sphere.harmonic, sphere.radial, sphere.tangential, surf.s_coef,
                                surf.t_coef, surf.s_rate, surf.t_rate)  # fmt: skip
         return world, c1, c2
+
+
+def _cross(a, b):
+    """a × b of two 3-vectors (numpy's cross costs 20 times more on these)."""
+    return np.array([a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2],
+                     a[0] * b[1] - a[1] * b[0]])  # fmt: skip
 
 
 @functools.lru_cache(maxsize=8)
@@ -565,7 +571,7 @@ def _delta_collision(spheres, pair, t, xi, world, mu):
         sphere.advance(t)
         theta, phi = sphere.surface.angles
         point, d_theta, d_phi = _surface_point(sphere, t, theta, phi)
-        nrm = np.cross(d_theta, d_phi)
+        nrm = _cross(d_theta, d_phi)
         nrm /= np.linalg.norm(nrm)
         if nrm @ world[0] < 0:
             nrm = -nrm
@@ -583,11 +589,11 @@ def _delta_collision(spheres, pair, t, xi, world, mu):
         sign = -1.0 if i == 0 else 1.0
         theta, phi = dirs[i]
         arm = p_contact - sphere.centre
-        vel = sphere.velocity + np.cross(sphere.spin, arm)
-        w = sphere.mode_directions(theta, phi) @ n  # n·T u_ν(X')
+        vel = sphere.velocity + _cross(sphere.spin, arm)
+        w = sphere.couplings(theta, phi, n)  # n·T u_ν(X')
         vel = vel + n * float(w @ sphere.p) / sphere.mass  # only n·u enters C
         u += sign * vel
-        axn = np.cross(arm, n)
+        axn = _cross(arm, n)
         rot += mu * float(axn @ axn) / sphere.inertia
         d_term += float(w @ w) / sphere.mass
         coupling.append((w, arm))
@@ -598,14 +604,14 @@ def _delta_collision(spheres, pair, t, xi, world, mu):
         w, arm = coupling[i]
         sphere.kick(
             sphere.velocity + sign * impulse * n / sphere.mass,
-            sphere.spin + sign * np.cross(arm, impulse * n) / sphere.inertia,  # (4.21)
+            sphere.spin + sign * _cross(arm, impulse * n) / sphere.inertia,  # (4.21)
             sphere.p + sign * impulse * w,
         )  # (4.33)
     u_after = np.zeros(3)
     for i, sphere in enumerate(spheres):
         sign = -1.0 if i == 0 else 1.0
         w, arm = coupling[i]
-        vel = sphere.velocity + np.cross(sphere.spin, arm) + n * float(w @ sphere.p) / sphere.mass
+        vel = sphere.velocity + _cross(sphere.spin, arm) + n * float(w @ sphere.p) / sphere.mass
         u_after += sign * vel
     return dict(
         time=t, distance=float(np.linalg.norm(spheres[1].centre - spheres[0].centre)),

@@ -79,6 +79,9 @@ class Surface(NamedTuple):
     harm: np.ndarray
     #: Body angles (θ, φ) of the last point solved for.
     angles: np.ndarray
+    #: Its ξ and the inverse Jacobian ∂(θ, φ)/∂ξ there (row-major): the first guess of
+    #: the next point nearby. NaN: none.
+    guess: np.ndarray
     #: Coefficients of the Legendre recurrences (:func:`.surface.legendre_tables`).
     rec_a: np.ndarray
     rec_b: np.ndarray
@@ -92,7 +95,7 @@ def surface_bundle(n_max, radius, side):
     return Surface(n_max, float(radius), float(side), np.zeros(nh), np.zeros(nh), np.zeros(nh),
                    np.zeros(nh), np.zeros(6), np.eye(3), np.zeros(3),
                    np.zeros((n_max + 1, n_max + 1)), np.zeros((nh, 6)), np.zeros(2),
-                   *legendre_tables(n_max))  # fmt: skip
+                   np.full(6, np.nan), *legendre_tables(n_max))  # fmt: skip
 
 
 @numba.njit(cache=True, nogil=True)
@@ -182,13 +185,17 @@ def _dot(axes, row, v):
     return axes[row, 0] * v[0] + axes[row, 1] * v[1] + axes[row, 2] * v[2]
 
 
-@numba.njit(cache=True, nogil=True)
-def height(s, x1, x2, work):
-    """h(ξ) and ∂h/∂ξ₁, ∂h/∂ξ₂ of surface ``s`` above ξ = (x1, x2); NaN if not found.
+#: Newton's last step on the angles of :func:`height` (radians): its square is below
+#: the rounding of a point on the unit sphere.
+_NEWTON_LAST = 1e-8
+#: Largest distance (in radii) from the last point solved for at which Newton starts
+#: from that point's angles.
+_NEAR_GUESS = 0.05
 
-    Newton's method on the two transverse coordinates of p(θ, φ) from the undeformed
-    sphere's angles, to ~1e-16; the solution is left in ``s.angles``.
-    """
+
+@numba.njit(cache=True, nogil=True)
+def _undeformed_angles(s, x1, x2):
+    """Body angles of the point above ξ on the undeformed sphere (its face of ``s.side``)."""
     axes, off = s.axes, s.offset
     d1, d2 = x1 - off[1], x2 - off[2]
     rho2 = d1 * d1 + d2 * d2
@@ -197,7 +204,36 @@ def height(s, x1, x2, work):
     by = z * axes[0, 1] + d1 * axes[1, 1] + d2 * axes[2, 1]
     bz = z * axes[0, 2] + d1 * axes[1, 2] + d2 * axes[2, 2]
     theta = math.acos(max(-1.0, min(1.0, bz / math.sqrt(bx * bx + by * by + bz * bz))))
-    phi = math.atan2(by, bx)
+    return theta, math.atan2(by, bx)
+
+
+@numba.njit(cache=True, nogil=True)
+def height(s, x1, x2, work, last=_NEWTON_LAST):
+    """h(ξ) and ∂h/∂ξ₁, ∂h/∂ξ₂ of surface ``s`` above ξ = (x1, x2); NaN if not found.
+
+    Newton's method on the two transverse coordinates of p(θ, φ) from the undeformed
+    sphere's angles, to ~1e-16; the solution is left in ``s.angles``. ``last=math.inf``
+    makes the first step the last: an estimate with an error of about the square of the
+    deformation over the radius, for one surface evaluation instead of about three.
+    """
+    guess = s.guess
+    e1, e2 = x1 - guess[0], x2 - guess[1]
+    if abs(e1) + abs(e2) < _NEAR_GUESS * s.radius:  # (NaN: no guess)
+        # from the last point solved for, to first order in the distance: for the points
+        # of a descent about one Newton step less than from the undeformed sphere
+        theta = s.angles[0] + guess[2] * e1 + guess[3] * e2
+        phi = s.angles[1] + guess[4] * e1 + guess[5] * e2
+        h, d1, d2 = _newton(s, x1, x2, theta, phi, work, last)
+        if math.isfinite(h):
+            return h, d1, d2
+    theta, phi = _undeformed_angles(s, x1, x2)
+    return _newton(s, x1, x2, theta, phi, work, last)
+
+
+@numba.njit(cache=True, nogil=True)
+def _newton(s, x1, x2, theta, phi, work, last):
+    """Newton's method of :func:`height` from the angles (θ, φ)."""
+    axes, off, guess = s.axes, s.offset, s.guess
     for _ in range(30):
         body_point(s, theta, phi, work)
         f1 = _dot(axes, 1, work[0]) + off[1] - x1
@@ -210,13 +246,16 @@ def height(s, x1, x2, work):
         dth = (j22 * f1 - j12 * f2) / det
         dph = (-j21 * f1 + j11 * f2) / det
         ht, hp = _dot(axes, 0, work[1]), _dot(axes, 0, work[2])
-        if abs(dth) + abs(dph) < _NEWTON_LAST:
+        if abs(dth) + abs(dph) < last:
             # Newton converges quadratically: the angles after this last step are exact
             # to ~|Δ|² (rounding), and h at them follows from the tangents here to the
             # same order, which saves the evaluation there. The gradient keeps an error
             # ~|Δ| relative, which moves the minimiser by ~|Δ| |∇h| and G by its square.
             s.angles[0] = theta - dth
             s.angles[1] = phi - dph
+            guess[0], guess[1] = x1, x2
+            guess[2], guess[3] = j22 / det, -j12 / det
+            guess[4], guess[5] = -j21 / det, j11 / det
             return (_dot(axes, 0, work[0]) + off[0] - ht * dth - hp * dph,
                     (ht * j22 - hp * j21) / det, (-ht * j12 + hp * j11) / det)  # fmt: skip
         theta -= dth
@@ -224,26 +263,21 @@ def height(s, x1, x2, work):
     return math.nan, math.nan, math.nan
 
 
-#: Newton's last step on the angles of :func:`height` (radians): its square is below
-#: the rounding of a point on the unit sphere.
-_NEWTON_LAST = 1e-8
-
-
 @numba.njit(cache=True, nogil=True)
-def gap_at(s1, s2, x1, x2, work):
-    """g(ξ) = h₂(ξ) − h₁(ξ) and its gradient."""
-    h1, a1, b1 = height(s1, x1, x2, work)
-    h2, a2, b2 = height(s2, x1, x2, work)
+def gap_at(s1, s2, x1, x2, work, last=_NEWTON_LAST):
+    """g(ξ) = h₂(ξ) − h₁(ξ) and its gradient (``last``: see :func:`height`)."""
+    h1, a1, b1 = height(s1, x1, x2, work, last)
+    h2, a2, b2 = height(s2, x1, x2, work, last)
     return h2 - h1, a2 - a1, b2 - b1
 
 
 @numba.njit(cache=True, nogil=True)
-def gap_grid(s1, s2, points):
-    """g at each row of ``points`` (shape (k, 2))."""
+def gap_grid(s1, s2, points, last=_NEWTON_LAST):
+    """g at each row of ``points`` (shape (k, 2); ``last``: see :func:`height`)."""
     work = np.empty((3, 3))
     out = np.empty(points.shape[0])
     for i in range(points.shape[0]):
-        out[i] = gap_at(s1, s2, points[i, 0], points[i, 1], work)[0]
+        out[i] = gap_at(s1, s2, points[i, 0], points[i, 1], work, last)[0]
     return out
 
 
@@ -380,7 +414,8 @@ def find_minima(s1, s2, starts, unit_grid, inverse_curvature, undeformed_gap, am
     from the undeformed inverse Hessian ``inverse_curvature``: the one a previous descent
     ended with is long along the flat directions of a flattened contact and throws the
     first step far). Then from the ``grid_starts`` best points, at least 0.3 cap
-    apart, of ``unit_grid`` scaled to the contact cap (:func:`contact_cap` of the least
+    apart (by estimates of g, :func:`height`), of ``unit_grid`` scaled to the contact cap
+    (:func:`contact_cap` of the least
     gap at the starts, ``undeformed_gap`` and the modes' largest displacement
     ``amplitude``); a descent from the grid stops once it comes within 0.05 cap of a
     minimum already found (it would end there). Keeps up to ``keep`` distinct minima.
@@ -406,7 +441,8 @@ def find_minima(s1, s2, starts, unit_grid, inverse_curvature, undeformed_gap, am
         g0 = math.nan
     cap = contact_cap(g0, undeformed_gap, amplitude, (s1.radius, s2.radius))
     grid = unit_grid * cap
-    values = gap_grid(s1, s2, grid)
+    # estimates suffice to choose where to descend from; they cost a third
+    values = gap_grid(s1, s2, grid, math.inf)
     evaluations += grid.shape[0]
     chosen = np.empty(grid_starts, dtype=np.int64)
     n_chosen = 0

@@ -222,6 +222,19 @@ class ModeSet:
         gradient = y[..., 1:2] * t_hat[:, None] + y[..., 2:3] / s * p_hat[:, None]
         return radial + self.surface_tangential[None, :, None] * gradient
 
+    def displacement_along(self, theta, phi, direction):
+        """Every mode's surface displacement at one point (θ, φ) projected on a direction
+        (body frame), shape (modes,): ``displacement(θ, φ)[0] @ direction`` in one pass,
+        the coupling n·u_ν of a δ-collision (4.33)."""
+        if abs(math.sin(theta)) < 1e-8:
+            raise ValueError("displacement_along() is singular at the poles (sin θ = 0)")
+        out = np.empty(len(self))
+        tables = legendre_tables(self.n_max)
+        _along(self.n_max, float(theta), float(phi), np.asarray(direction, dtype=float),
+               self.harmonic, self.surface_radial, self.surface_tangential,
+               self.kind == "toroidal", out, *tables)  # fmt: skip
+        return out
+
     def surface(self, q, theta, phi):
         """Deformed unit-sphere surface p(θ, φ) and ∂θp, ∂φp for mode amplitudes q.
 
@@ -251,6 +264,26 @@ class ModeSet:
                  + cos * p_hat * one(t_t) + p_hat * one(t_pp) / sin
                  - (sin * r_hat + cos * t_hat) * one(t_p) / sin)  # fmt: skip
         return point, d_theta, d_phi
+
+
+@numba.njit(cache=True, nogil=True)
+def _along(n_max, theta, phi, direction, harmonic, radial, tangential, toroidal, out, rec_a,
+           rec_b, rec_d):  # fmt: skip
+    p = np.zeros((n_max + 1, n_max + 1))
+    h = np.empty(((n_max + 1) ** 2, N_DERIVATIVES))
+    _harmonics_at(n_max, theta, phi, p, h, rec_a, rec_b, rec_d)
+    st, ct, sp, cp = math.sin(theta), math.cos(theta), math.sin(phi), math.cos(phi)
+    d_r = direction[0] * st * cp + direction[1] * st * sp + direction[2] * ct
+    d_t = direction[0] * ct * cp + direction[1] * ct * sp - direction[2] * st
+    d_p = -direction[0] * sp + direction[1] * cp
+    for i in range(out.shape[0]):
+        k = harmonic[i]
+        if toroidal:  # u = W (∂θY φ̂ − ∂φY/sinθ θ̂)
+            out[i] = tangential[i] * (h[k, 1] * d_p - h[k, 2] / st * d_t)
+        else:  # u = U Y r̂ + V (∂θY θ̂ + ∂φY/sinθ φ̂)
+            out[i] = radial[i] * h[k, 0] * d_r + tangential[i] * (
+                h[k, 1] * d_t + h[k, 2] / st * d_p
+            )
 
 
 def _frame(theta, phi):

@@ -28,13 +28,18 @@ __all__ = ["closest_approach", "contact_duration", "surface_at", "timeline"]
 
 def _rotation(w, dt):
     """exp(dt w·J): the rotation by the angle |w| dt about w (4.40), the free rigid rotation
-    at constant angular velocity w (the zeroth order (4.32))."""
-    angle = float(np.linalg.norm(w)) * dt
+    at constant angular velocity w (the zeroth order (4.32)), by Rodrigues' formula."""
+    wx, wy, wz = (float(x) for x in w)
+    norm = math.sqrt(wx * wx + wy * wy + wz * wz)
+    angle = norm * dt
     if angle == 0.0:
         return np.eye(3)
-    k = w / np.linalg.norm(w)
-    kx = np.array([[0.0, -k[2], k[1]], [k[2], 0.0, -k[0]], [-k[1], k[0], 0.0]])
-    return np.eye(3) + math.sin(angle) * kx + (1.0 - math.cos(angle)) * (kx @ kx)
+    x, y, z = wx / norm, wy / norm, wz / norm
+    c, s = math.cos(angle), math.sin(angle)
+    v = 1.0 - c
+    return np.array([[c + x * x * v, x * y * v - z * s, x * z * v + y * s],
+                     [y * x * v + z * s, c + y * y * v, y * z * v - x * s],
+                     [z * x * v - y * s, z * y * v + x * s, c + z * z * v]])  # fmt: skip
 
 
 def _segments(record, times):
