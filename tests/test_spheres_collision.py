@@ -141,6 +141,33 @@ def test_no_interpenetration_by_dense_independent_sampling():
     assert max(np.abs(at_contacts)) < 2e-7
 
 
+def test_the_dense_audit_of_the_least_gap(oblique):
+    """Rebuilt from the record, G is zero to the tolerance at every δ-collision, never
+    below −tolerance between them (sampled every 1e-3, rotation included), and equals
+    a direct evaluation of the surfaces' clearance where they are apart."""
+    from restitution.spheres import least_gap
+
+    tol = oblique.attrs["tolerance"]
+    at = least_gap(oblique, oblique.contact_time.values)
+    assert np.abs(at.gap.values).max() <= tol
+    assert np.all(at.gap_rate.values > 0)  # the record is the state after: receding
+    times = np.arange(0.0, oblique.contact_time.values[-1] + 0.2, 1e-3)
+    dense = least_gap(oblique, times)
+    assert dense.gap.values.min() > -tol
+    assert dense.gap.values.max() > 1e-3  # it does see them apart
+    # where the spheres are apart, the radial clearance of the independent sampler is
+    # an upper bound of the least vertical gap, and close to it near the line of centres
+    modes = [mode_set(8.0, radius=1.0)] * 2
+    t_apart = 0.5 * (oblique.contact_time.values[-1] + times[-1])
+    g = float(least_gap(oblique, [t_apart]).gap.values[0])
+    clearance = _penetration(oblique, t_apart, modes)
+    assert g <= clearance + 1e-9 and clearance < g * 1.05
+    # and the audit sees the contacts a search steps over (fixed steps of 3 periods)
+    coarse = collide(8.0, 0.05, search="fixed", fixed_step=3.0, **FEW)
+    times = np.arange(0.0, coarse.contact_time.values[-1] + 0.2, 1e-3)
+    assert least_gap(coarse, times).gap.values.min() < -1e-3
+
+
 def test_the_fixed_step_misses_contacts():
     """The thesis' search (fixed steps, here a whole period of the fastest mode) steps over
     contacts that the bounded search finds; the bounded one never lands in an overlap."""

@@ -107,9 +107,13 @@ def bench_spheres_fixed_step(fig):
     step = ds.step.values
     missed = (ds.bounded_contacts - ds.fixed_contacts).clip(min=0)
     ax1, ax2 = fig.subplots(1, 2)
-    ax1.semilogx(step, (missed > 0).mean("seed"), "C3o-", label="collisions with a missed contact")
+    ax1.semilogx(step, (missed > 0).mean("seed"), "C3o-",
+                 label="collisions with fewer δ-collisions")  # fmt: skip
     ax1.semilogx(step, (missed / ds.bounded_contacts).mean("seed"), "C0s--",
                  label="fraction of δ-collisions missed")  # fmt: skip
+    if "fixed_overlap" in ds:
+        ax1.semilogx(step, (ds.fixed_overlap > 0).mean("seed"), "C2^-.",
+                     label="collisions stepping through an overlap")  # fmt: skip
     ax1.axvline(0.1, color="k", lw=0.6, ls=":")
     finish_axes(ax1, "fixed step / fastest period", "fraction",
                 f"Ω{ds.attrs['omega_max']:g}, v = {ds.attrs['v']:g}, "

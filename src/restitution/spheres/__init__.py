@@ -7,7 +7,7 @@ References
    Göttingen (2000).
 """
 
-from .collision import collide, thesis_units
+from .collision import collide, least_gap, thesis_units
 from .lamb_modes import lamb_spectrum, radial_functions
 from .surface import ModeSet, mode_set
 from .timeline import closest_approach, surface_at, timeline
@@ -17,6 +17,7 @@ __all__ = [
     "closest_approach",
     "collide",
     "lamb_spectrum",
+    "least_gap",
     "mode_set",
     "radial_functions",
     "surface_at",

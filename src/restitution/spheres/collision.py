@@ -50,9 +50,9 @@ import xarray as xr
 
 from . import contact
 from .surface import mode_set
-from .timeline import _rotation, contact_duration, timeline
+from .timeline import _rotation, _state, contact_duration, timeline
 
-__all__ = ["collide", "thesis_units"]
+__all__ = ["collide", "least_gap", "thesis_units"]
 
 SEARCHES = ("bounded", "fixed")
 #: Models of the spheres (the reduced ones of the Hertz comparison are to come).
@@ -254,6 +254,56 @@ def _mode_set(omega_max, n_max, sigma, radius):
     return mode_set(omega_max, n_max=n_max, sigma=sigma, radius=radius)
 
 
+def _spheres(omega_max, n_max, sigma, radii, masses, c_t):
+    """The two quiet spheres at the origin, at rest."""
+    return [_Sphere(_mode_set(omega_max / c_t[i] if omega_max > 0 else 1e-9,  # 1e-9: no modes
+                              n_max, sigma[i], radii[i]), masses[i], c_t[i], 1.0 - 2.0 * i)
+            for i in range(2)]  # fmt: skip
+
+
+def least_gap(record, times):
+    """The least gap G(t) between the two deformed surfaces, rebuilt from a record.
+
+    Between δ-collisions the motion is free, so the state at any time follows from the
+    record of :func:`collide` (``record=True``); G is found by the simulator's search
+    (:func:`.contact.find_minima`), each time descending from the minima of the time
+    before. G < 0 is an overlap: sampled densely, this audits a collision for contacts
+    its time steps stepped over.
+
+    Returns
+    -------
+    xarray.Dataset
+        ``gap`` G and ``gap_rate`` dG/dt (at the least gap) over ``time``.
+    """
+    attrs = record.attrs
+    times = np.asarray(times, dtype=float)
+    n_max = None if attrs["n_max"] < 0 else int(attrs["n_max"])
+    spheres = _spheres(float(attrs["omega_max"]), n_max, tuple(attrs["sigma"]),
+                       tuple(attrs["radii"]), tuple(attrs["masses"]),
+                       tuple(attrs["c_t"]))  # fmt: skip
+    names = ("centre", "centre_velocity", "spin", "frame", "q", "p")
+    states = [_state(record, i + 1, times, names) for i in range(2)]
+    pair = _Pair(*spheres)
+    gap, rate = np.empty(times.size), np.empty(times.size)
+    starts = np.zeros((1, 2))
+    for k, t in enumerate(times):
+        for sphere, (st, t_ref) in zip(spheres, states, strict=True):
+            sphere.centre, sphere.frame = st["centre"][k], st["frame"][k]
+            sphere.q, sphere.t_ref = st["q"][k], float(t_ref[k])
+            sphere.kick(st["centre_velocity"][k], st["spin"][k], st["p"][k])
+        minima, _, _, _ = _gap_search(pair, float(t), starts, spheres)
+        gap[k], rate[k] = minima[0, 0], minima[0, 3]
+        starts = minima[:, 1:3]
+    coords = {"time": ("time", times, {"long_name": "time", "units": "R/c_t"})}
+    return xr.Dataset(
+        {"gap": ("time", gap, {"long_name": "least gap between the deformed surfaces "
+                               "(negative: overlap)", "units": "R"}),
+         "gap_rate": ("time", rate, {"long_name": "dG/dt at the least gap",
+                                     "units": "c_t"})},
+        coords=coords,
+    )  # fmt: skip
+
+
 def _check_pair(name, value):
     pair = tuple(float(x) for x in value)
     if len(pair) != 2 or not all(math.isfinite(x) and x > 0 for x in pair):
@@ -364,17 +414,12 @@ def collide(omega_max, v, *, b=0.0, radii=(1.0, 1.0), n_max=None, sigma=1 / 3,
     if not tolerance > 0:
         raise ValueError(f"tolerance must be > 0 (got {tolerance!r})")
     rng = np.random.default_rng(seed)
-    spheres = []
-    for i in range(2):
-        modes = _mode_set(omega_max / c_t[i] if omega_max > 0 else 1e-9,  # 1e-9: no modes
-                          n_max, sigma[i], radii[i])  # fmt: skip
-        sphere = _Sphere(modes, masses[i], c_t[i], +1.0 if i == 0 else -1.0)
-        w = np.where(sphere.omega > 0, sphere.omega, 1.0)
-        sphere.q = noise * rng.standard_normal(len(modes))
-        sphere.p = noise * sphere.mass * w * rng.standard_normal(len(modes))
+    spheres = _spheres(omega_max, n_max, sigma, radii, masses, c_t)
+    for sphere in spheres:
         # body z axis along the world z: the contact stays on the equator, away from
         # the poles where the harmonics' derivatives are singular
-        spheres.append(sphere)
+        sphere.q = noise * rng.standard_normal(len(sphere.modes))
+        sphere.p = noise * sphere.mass * sphere.omega * rng.standard_normal(len(sphere.modes))
     first, second = spheres
     total_mass = masses[0] + masses[1]
     mu = masses[0] * masses[1] / total_mass
