@@ -47,7 +47,8 @@ def fixed_step_sweep(omega_max, v, steps, *, seeds=(1, 2, 3), b=0.0, n_max=None,
         fixed-step trajectory (0: none below the tolerance), |Δε| and the difference of
         the final translational energy ratio (fixed minus bounded), and the wall times.
     """
-    common = dict(b=b, n_max=n_max, initial_excitation=initial_excitation)
+    # both with the record (the audit needs it), so that their wall times compare
+    common = dict(b=b, n_max=n_max, initial_excitation=initial_excitation, record=True)
     shape = (len(steps), len(seeds))
     fixed_contacts = np.zeros(shape, dtype=np.int64)
     overlap = np.zeros(shape)
@@ -55,7 +56,7 @@ def fixed_step_sweep(omega_max, v, steps, *, seeds=(1, 2, 3), b=0.0, n_max=None,
     bounded_contacts = np.zeros(len(seeds), dtype=np.int64)
     bounded_time = np.zeros(len(seeds))
     for j, seed in enumerate(seeds):
-        ref = collide(omega_max, v, seed=seed, record=False, **common)
+        ref = collide(omega_max, v, seed=seed, **common)
         bounded_contacts[j], bounded_time[j] = ref.attrs["n_contacts"], ref.attrs["wall_time_s"]
         for i, step in enumerate(steps):
             run = collide(omega_max, v, seed=seed, search="fixed", fixed_step=float(step),
