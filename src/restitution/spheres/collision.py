@@ -48,6 +48,7 @@ import numba
 import numpy as np
 import xarray as xr
 
+from . import axisymmetric as axisymmetric_contact
 from . import contact
 from .surface import mode_set
 from .timeline import _rotation, _state, contact_duration, timeline
@@ -55,8 +56,9 @@ from .timeline import _rotation, _state, contact_duration, timeline
 __all__ = ["collide", "least_gap", "thesis_units"]
 
 SEARCHES = ("bounded", "fixed")
-#: Models of the spheres (the reduced ones of the Hertz comparison are to come).
-MODELS = ("full",)
+#: Models of the spheres: every mode of the set, or its m = 0 modes about the line of
+#: centres (head-on only; :mod:`.axisymmetric`).
+MODELS = ("full", "axisymmetric")
 
 
 def thesis_units(radii, masses, c_t):
@@ -106,11 +108,12 @@ def _contract_free(dt, q, p, mass, omega, harmonic, radial, tangential, s_coef, 
 class _Sphere:
     """One sphere's free motion, its modes and the bounds on how fast its surface moves."""
 
-    def __init__(self, modes, mass, c_t, side):
+    def __init__(self, modes, mass, c_t, side, axisymmetric=False):
         self.modes, self.mass, self.radius = modes, float(mass), float(modes.radius)
         self.inertia = 0.4 * self.mass * self.radius**2
         self.omega = modes.omega * c_t
-        self.harmonic = modes.harmonic.astype(np.int64)
+        # the surface sums run over the harmonics (n, m), or over n for m = 0 only
+        self.harmonic = (modes.n if axisymmetric else modes.harmonic).astype(np.int64)
         self.radial = modes.surface_radial * 1.0
         self.tangential = modes.surface_tangential * 1.0
         # Largest |Σ_m q_m u_m| over the surface per unit |q|₂ of a degenerate (n, l) group:
@@ -122,7 +125,11 @@ class _Sphere:
         _, self.group = np.unique(keys, axis=0, return_inverse=True)
         self.group = self.group.ravel()
         self.n_groups = int(self.group.max()) + 1 if len(modes) else 0
-        self.surface = contact.surface_bundle(max(modes.n_max, 1), self.radius, side)
+        if axisymmetric:
+            self.surface = axisymmetric_contact.axis_surface(max(modes.n_max, 1), self.radius,
+                                                             side)  # fmt: skip
+        else:
+            self.surface = contact.surface_bundle(max(modes.n_max, 1), self.radius, side)
         self.t_ref = 0.0
         self.q = np.zeros(len(modes))
         self.p = np.zeros(len(modes))
@@ -211,8 +218,9 @@ class _Sphere:
 class _Pair:
     """The two spheres and the gap kernels' view of them at a time."""
 
-    def __init__(self, first, second):
+    def __init__(self, first, second, axisymmetric=False):
         self.spheres = (first, second)
+        self.axisymmetric = axisymmetric
         self.inverse_curvature = first.radius * second.radius / (first.radius + second.radius)
         self.evaluations = 0
 
@@ -228,12 +236,15 @@ class _Pair:
         e2 = _cross(e, e1)
         world = np.stack([e, e1, e2])
         for sphere, centre in zip(self.spheres, (c1, c2), strict=True):
-            frame = sphere.frame_at(t)
             surf = sphere.surface
-            surf.axes[:] = world @ frame  # rows: ê, e₁, e₂ in body coordinates
-            surf.offset[:] = world @ (centre - c1)
-            surf.motion[:3] = world @ sphere.velocity
-            surf.motion[3:] = world @ sphere.spin
+            if self.axisymmetric:  # the polar axes lie on the line of centres
+                surf.centre[0] = e @ (centre - c1)
+                surf.centre[1] = e @ sphere.velocity
+            else:
+                surf.axes[:] = world @ sphere.frame_at(t)  # rows: ê, e₁, e₂ in body coordinates
+                surf.offset[:] = world @ (centre - c1)
+                surf.motion[:3] = world @ sphere.velocity
+                surf.motion[3:] = world @ sphere.spin
             if len(sphere.modes):
                 _contract_free(t - sphere.t_ref, sphere.q, sphere.p, sphere.mass, sphere.omega,
                                sphere.harmonic, sphere.radial, sphere.tangential, surf.s_coef,
@@ -254,11 +265,26 @@ def _mode_set(omega_max, n_max, sigma, radius):
     return mode_set(omega_max, n_max=n_max, sigma=sigma, radius=radius)
 
 
-def _spheres(omega_max, n_max, sigma, radii, masses, c_t):
-    """The two quiet spheres at the origin, at rest."""
-    return [_Sphere(_mode_set(omega_max / c_t[i] if omega_max > 0 else 1e-9,  # 1e-9: no modes
-                              n_max, sigma[i], radii[i]), masses[i], c_t[i], 1.0 - 2.0 * i)
-            for i in range(2)]  # fmt: skip
+def _spheres(omega_max, n_max, sigma, radii, masses, c_t, model="full"):
+    """The two quiet spheres at the origin, at rest; for the axisymmetric model with their
+    polar axes along ±x, the line of centres of a head-on collision."""
+    axisymmetric = model == "axisymmetric"
+    spheres = []
+    for i in range(2):
+        modes = _mode_set(omega_max / c_t[i] if omega_max > 0 else 1e-9,  # 1e-9: no modes
+                          n_max, sigma[i], radii[i])  # fmt: skip
+        if axisymmetric:
+            modes = modes.axisymmetric()
+        sphere = _Sphere(modes, masses[i], c_t[i], 1.0 - 2.0 * i, axisymmetric)
+        if axisymmetric:  # columns: body x, y, z in the world
+            sphere.frame = _POLAR_FRAMES[i].copy()
+        spheres.append(sphere)
+    return spheres
+
+
+#: Frames of the axisymmetric model: body z along +x (sphere 1) and −x (sphere 2).
+_POLAR_FRAMES = (np.array([[0.0, 0.0, 1.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]]),
+                 np.array([[0.0, 0.0, -1.0], [1.0, 0.0, 0.0], [0.0, -1.0, 0.0]]))  # fmt: skip
 
 
 def least_gap(record, times):
@@ -279,11 +305,11 @@ def least_gap(record, times):
     times = np.asarray(times, dtype=float)
     n_max = None if attrs["n_max"] < 0 else int(attrs["n_max"])
     spheres = _spheres(float(attrs["omega_max"]), n_max, tuple(attrs["sigma"]),
-                       tuple(attrs["radii"]), tuple(attrs["masses"]),
-                       tuple(attrs["c_t"]))  # fmt: skip
+                       tuple(attrs["radii"]), tuple(attrs["masses"]), tuple(attrs["c_t"]),
+                       attrs["model"])  # fmt: skip
     names = ("centre", "centre_velocity", "spin", "frame", "q", "p")
     states = [_state(record, i + 1, times, names) for i in range(2)]
-    pair = _Pair(*spheres)
+    pair = _Pair(*spheres, axisymmetric=attrs["model"] == "axisymmetric")
     gap, rate = np.empty(times.size), np.empty(times.size)
     starts = np.zeros((1, 2))
     for k, t in enumerate(times):
@@ -409,12 +435,14 @@ def collide(omega_max, v, *, b=0.0, radii=(1.0, 1.0), n_max=None, sigma=1 / 3,
     sigma = tuple(float(x) for x in sigma)
     if not 0 <= b < radii[0] + radii[1]:
         raise ValueError(f"b must be in [0, R1 + R2) = [0, {radii[0] + radii[1]:g}) (got {b!r})")
+    if model == "axisymmetric" and b != 0:
+        raise ValueError(f"the axisymmetric model is for head-on collisions, b = 0 (got {b!r})")
     if search not in SEARCHES:
         raise ValueError(f"search must be one of {SEARCHES} (got {search!r})")
     if not tolerance > 0:
         raise ValueError(f"tolerance must be > 0 (got {tolerance!r})")
     rng = np.random.default_rng(seed)
-    spheres = _spheres(omega_max, n_max, sigma, radii, masses, c_t)
+    spheres = _spheres(omega_max, n_max, sigma, radii, masses, c_t, model)
     for sphere in spheres:
         # body z axis along the world z: the contact stays on the equator, away from
         # the poles where the harmonics' derivatives are singular
@@ -427,7 +455,7 @@ def collide(omega_max, v, *, b=0.0, radii=(1.0, 1.0), n_max=None, sigma=1 / 3,
     second.centre = np.array([math.sqrt(reach**2 - b**2), b, 0.0])
     first.velocity = np.array([masses[1] / total_mass * v, 0.0, 0.0])
     second.velocity = np.array([-masses[0] / total_mass * v, 0.0, 0.0])
-    pair = _Pair(first, second)
+    pair = _Pair(first, second, axisymmetric=model == "axisymmetric")
     omega_top = max((float(s.omega.max()) for s in spheres if len(s.modes)), default=0.0)
     fixed_dt = fixed_step * 2 * math.pi / omega_top if omega_top > 0 else 0.05 * start_gap / v
 
@@ -451,7 +479,8 @@ def collide(omega_max, v, *, b=0.0, radii=(1.0, 1.0), n_max=None, sigma=1 / 3,
             t, minima, world = _back_to_contact(pair, spheres, t_prev, t, minima, tolerance)
         g, xi, rate = minima[0, 0], minima[0, 1:3], minima[0, 3]
         if g <= tolerance and rate < 0:
-            row = _delta_collision(spheres, pair, t, xi, world, mu)
+            collision = _ring_collision if pair.axisymmetric else _delta_collision
+            row = collision(spheres, pair, t, xi, world, mu)
             if normal0 is None:
                 normal0 = world[0].copy()
             rows.append(row)
@@ -506,6 +535,13 @@ def _gap_search(pair, t, starts, spheres):
     s1, s2 = (s.surface for s in spheres)
     undeformed = float(np.linalg.norm(c2 - c1)) - spheres[0].radius - spheres[1].radius
     amp = sum(s.bounds()[0] for s in spheres)
+    if pair.axisymmetric:
+        known = min(axisymmetric_contact.gap(s1, s2, abs(float(r)))[0] for r in starts[:, 0])
+        cap = contact.contact_cap(known, undeformed, amp, (s1.radius, s2.radius))
+        minima, n_eval = axisymmetric_contact.find_minima(s1, s2, cap, _AXIS_POINTS,
+                                                          _KEEP_MINIMA)  # fmt: skip
+        pair.evaluations += n_eval
+        return minima, world, c1, c2
     minima, n_eval = contact.find_minima(s1, s2, np.ascontiguousarray(starts), _CAP_GRID,
                                          pair.inverse_curvature, undeformed, amp,
                                          _GRID_STARTS, _KEEP_MINIMA)  # fmt: skip
@@ -526,6 +562,9 @@ def _polar_grid(rings, per_ring):
 
 _CAP_GRID = _polar_grid(4, 12)
 _GRID_STARTS = 4
+#: Intervals of the grid over the contact cap on which the axisymmetric model looks for
+#: the sign changes of g'(ρ).
+_AXIS_POINTS = 200
 _KEEP_MINIMA = 6
 
 
@@ -663,6 +702,55 @@ def _delta_collision(spheres, pair, t, xi, world, mu):
         velocity=float((spheres[1].velocity - spheres[0].velocity) @ world[0]),
         c=c, d=d_term, point=p_contact, normal=n, separation=float((points[1] - points[0]) @ n),
         normal_velocity=(float(n @ u), float(n @ u_after)),
+        energies=np.array([s.energies() for s in spheres]), state=_snapshot(spheres),
+    )  # fmt: skip
+
+
+def _ring_collision(spheres, pair, t, xi, world, mu):
+    """One δ-collision of the axisymmetric model at time ``t`` on the ring (or the axis
+    point) ρ = ξ₁: the impulse J spread around it (:mod:`.axisymmetric`)."""
+    ax = axisymmetric_contact
+    for sphere in spheres:
+        sphere.advance(t)
+    pair.set_time(t)
+    rho = abs(float(xi[0]))
+    slopes, thetas = [], []
+    for sphere in spheres:
+        slopes.append(ax.height(sphere.surface, rho)[1])
+        thetas.append(float(sphere.surface.angle[0]))
+    slope = 0.5 * (slopes[0] + slopes[1])  # equal at the minimiser; average the rounding
+    n_axis, n_rho = 1.0 / math.hypot(1.0, slope), -slope / math.hypot(1.0, slope)
+    couplings, phi_dot, d_term = [], 0.0, 0.0
+    for i, sphere in enumerate(spheres):
+        sign = -1.0 if i == 0 else 1.0
+        v_rho, v_axis = ax.material_velocity(sphere.surface, thetas[i])
+        phi_dot += sign * (n_rho * v_rho + n_axis * v_axis)
+        w = np.zeros(len(sphere.modes))
+        ax.couplings(sphere.surface, thetas[i], n_rho, n_axis, sphere.harmonic, sphere.radial,
+                     sphere.tangential, w)  # fmt: skip
+        d_term += float(w @ w) / sphere.mass
+        couplings.append(w)
+    impulse = -2.0 * phi_dot / (n_axis * n_axis / mu + d_term)
+    e = world[0]
+    for i, sphere in enumerate(spheres):
+        sign = -1.0 if i == 0 else 1.0
+        sphere.kick(sphere.velocity + sign * impulse * n_axis / sphere.mass * e, sphere.spin,
+                    sphere.p + sign * impulse * couplings[i])  # fmt: skip
+    pair.set_time(t)
+    phi_after = 0.0
+    heights = []
+    for i, sphere in enumerate(spheres):
+        sign = -1.0 if i == 0 else 1.0
+        heights.append(ax.height(sphere.surface, rho)[0])
+        v_rho, v_axis = ax.material_velocity(sphere.surface, thetas[i])
+        phi_after += sign * (n_rho * v_rho + n_axis * v_axis)
+    c1 = spheres[0].centre
+    point = c1 + e * 0.5 * (heights[0] + heights[1]) + world[1] * rho
+    return dict(
+        time=t, distance=float(np.linalg.norm(spheres[1].centre - spheres[0].centre)),
+        velocity=float((spheres[1].velocity - spheres[0].velocity) @ e),
+        c=impulse * n_axis / mu, d=d_term, point=point, normal=n_axis * e + n_rho * world[1],
+        separation=float(heights[1] - heights[0]), normal_velocity=(phi_dot, phi_after),
         energies=np.array([s.energies() for s in spheres]), state=_snapshot(spheres),
     )  # fmt: skip
 

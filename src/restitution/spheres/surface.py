@@ -198,6 +198,18 @@ class ModeSet:
     def __len__(self):
         return int(self.n.size)
 
+    def axisymmetric(self):
+        """The modes with m = 0 only: those symmetric about the polar axis (one per
+        (n, l)), as a new :class:`ModeSet`."""
+        subset = ModeSet.__new__(ModeSet)
+        keep = self.m == 0
+        for name in ("n", "m", "l", "k", "surface_radial", "surface_tangential", "omega",
+                     "harmonic"):  # fmt: skip
+            setattr(subset, name, getattr(self, name)[keep])
+        subset.sigma, subset.radius, subset.kind = self.sigma, self.radius, self.kind
+        subset.n_max = int(subset.n.max()) if subset.n.size else 0
+        return subset
+
     def __repr__(self):
         return (f"ModeSet({len(self)} {self.kind} modes, n <= {self.n_max}, "
                 f"omega <= {self.omega.max(initial=0.0):.4g}, sigma = {self.sigma:g}, "

@@ -218,6 +218,8 @@ def surface_at(record, sphere, time, theta, phi):
     n_max = None if attrs["n_max"] < 0 else int(attrs["n_max"])
     modes = mode_set(float(attrs["omega_max"]) / float(attrs["c_t"][i]), n_max=n_max,
                      sigma=float(attrs["sigma"][i]), radius=radius)  # fmt: skip
+    if attrs.get("model") == "axisymmetric":
+        modes = modes.axisymmetric()
     t = np.array([float(time)])
     st, t_ref = _state(record, sphere, t, ("spin", "frame", "q", "p"))
     spin, frame, q, p = (st[n] for n in ("spin", "frame", "q", "p"))
