@@ -216,6 +216,9 @@ def height(s, x1, x2, work, last=_NEWTON_LAST):
     makes the first step the last: an estimate with an error of about the square of the
     deformation over the radius, for one surface evaluation instead of about three.
     """
+    d1, d2 = x1 - s.offset[1], x2 - s.offset[2]
+    if d1 * d1 + d2 * d2 >= s.radius * s.radius:
+        return math.nan, math.nan, math.nan  # beyond the rim: no contact there
     guess = s.guess
     e1, e2 = x1 - guess[0], x2 - guess[1]
     if abs(e1) + abs(e2) < _NEAR_GUESS * s.radius:  # (NaN: no guess)
@@ -235,6 +238,8 @@ def _newton(s, x1, x2, theta, phi, work, last):
     """Newton's method of :func:`height` from the angles (θ, φ)."""
     axes, off, guess = s.axes, s.offset, s.guess
     for _ in range(30):
+        if abs(math.sin(theta)) < 1e-9:
+            return math.nan, math.nan, math.nan  # at a pole of the body frame (singular)
         body_point(s, theta, phi, work)
         f1 = _dot(axes, 1, work[0]) + off[1] - x1
         f2 = _dot(axes, 2, work[0]) + off[2] - x2
@@ -320,8 +325,9 @@ def _descend(s1, s2, x1, x2, h11, h12, h22, known, n_known, near, work):
         sx1, sx2 = n1 - x1, n2 - x2
         y1, y2 = gn1 - g1, gn2 - g2
         sy = sx1 * y1 + sx2 * y2
-        if sy > 1e-300:
-            # BFGS update of the inverse Hessian
+        if sy > 1e-12 * math.sqrt((sx1 * sx1 + sx2 * sx2) * (y1 * y1 + y2 * y2)) and sy > 1e-150:
+            # BFGS update of the inverse Hessian (skipped where the curvature along the
+            # step is lost in rounding: on a flat ring of minima, say, it would blow up)
             hy1 = h11 * y1 + h12 * y2
             hy2 = h12 * y1 + h22 * y2
             yhy = y1 * hy1 + y2 * hy2
