@@ -18,7 +18,7 @@ import numpy as np
 import xarray as xr
 
 from restitution.io import write_dataset
-from restitution.spheres import collide
+from restitution.spheres import collide, symmetric_energy
 
 OUT = pathlib.Path(__file__).parent / "out" / "sphere_noise.nc"
 EXCITATIONS = (0.0, 1e-13, 1e-10, 1e-7, 1e-5)
@@ -30,22 +30,33 @@ def main(argv=None):
     parser.add_argument("--v", type=float, default=0.02)
     args = parser.parse_args(argv)
     numba.set_num_threads(1)
-    names = ("restitution_coefficient", "contact_duration", "n_contacts", "wall_time_s")
+    names = ("restitution_coefficient", "contact_duration", "n_contacts", "wall_time_s",
+             "asymmetric_fraction")  # fmt: skip
     cases = [("full", x) for x in EXCITATIONS] + [("axisymmetric", 0.0)]
     values = {name: [] for name in names}
     for model, excitation in cases:
-        a = collide(args.omega_max, args.v, initial_excitation=excitation, seed=1,
-                    model=model, record=False).attrs  # fmt: skip
+        ds = collide(args.omega_max, args.v, initial_excitation=excitation, seed=1,
+                     model=model)  # fmt: skip
+        a = dict(ds.attrs)
+        energy = symmetric_energy(ds).sum(axis=0)
+        a["asymmetric_fraction"] = 1.0 - energy[1] / energy[0]
         for name in names:
             values[name].append(a[name])
         print(f"{model}, excitation {excitation:g}: {a['n_contacts']} delta-collisions, "
               f"eps = {a['restitution_coefficient']:.6f}, "
-              f"duration = {a['contact_duration']:.5f}", flush=True)  # fmt: skip
+              f"duration = {a['contact_duration']:.5f}, vibrational energy not symmetric "
+              f"about the line of centres: {a['asymmetric_fraction']:.3f}",
+              flush=True)  # fmt: skip
     meta = {
         "restitution_coefficient": ("ratio of the normal relative velocities", "1"),
         "contact_duration": ("time between the instants |R| = R1 + R2", "R/c_t"),
         "n_contacts": ("delta-collisions", "1"),
         "wall_time_s": ("wall time of the collision, one core", "s"),
+        "asymmetric_fraction": (
+            "fraction of the final vibrational energy in modes not "
+            "symmetric about the line of centres",
+            "1",
+        ),
     }
     out = xr.Dataset(
         {

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from restitution.spheres import axisymmetric as ax
-from restitution.spheres import collide, least_gap, mode_set, surface_at
+from restitution.spheres import collide, least_gap, mode_set, surface_at, symmetric_energy
 
 
 def test_the_meridian_curve_is_the_surface_of_the_m0_modes():
@@ -32,7 +32,7 @@ def test_reduces_exactly_to_the_full_model_on_the_axis():
     """Quiet spheres with no noise touch only on the line of centres, where a point
     δ-collision couples to the m = 0 modes alone: the full model (393 modes) and the
     axisymmetric one (37) give the same δ-collisions and ε to rounding."""
-    full = collide(15.0, 0.02, initial_excitation=0.0, record=False)
+    full = collide(15.0, 0.02, initial_excitation=0.0)
     axis = collide(15.0, 0.02, initial_excitation=0.0, model="axisymmetric", record=False)
     assert axis.attrs["n_modes"] == [37, 37] and full.attrs["n_modes"] == [393, 393]
     assert axis.attrs["n_contacts"] == full.attrs["n_contacts"] > 100
@@ -40,6 +40,11 @@ def test_reduces_exactly_to_the_full_model_on_the_axis():
     np.testing.assert_allclose(axis.c.values, full.c.values, rtol=1e-9)
     eps = "restitution_coefficient"
     assert axis.attrs[eps] == pytest.approx(full.attrs[eps], abs=1e-11)
+    # and all of the full model's vibrational energy is in modes symmetric about the
+    # line of centres (the projection of symmetric_energy), none of it when rotated away
+    energy = symmetric_energy(full)
+    np.testing.assert_allclose(energy[:, 1], energy[:, 0], rtol=1e-10)
+    assert np.all(symmetric_energy(full, axis=[0.0, 1.0, 0.0])[:, 1] < 0.5 * energy[:, 0])
 
 
 @pytest.fixture(scope="module")

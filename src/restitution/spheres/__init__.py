@@ -11,7 +11,7 @@ from . import hertz
 from .collision import collide, least_gap, thesis_units
 from .lamb_modes import lamb_spectrum, radial_functions
 from .surface import ModeSet, mode_set
-from .timeline import closest_approach, surface_at, timeline
+from .timeline import closest_approach, surface_at, symmetric_energy, timeline
 
 __all__ = [
     "ModeSet",
@@ -23,6 +23,7 @@ __all__ = [
     "mode_set",
     "radial_functions",
     "surface_at",
+    "symmetric_energy",
     "thesis_units",
     "timeline",
 ]

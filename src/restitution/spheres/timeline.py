@@ -23,7 +23,7 @@ import xarray as xr
 
 from .surface import mode_set
 
-__all__ = ["closest_approach", "contact_duration", "surface_at", "timeline"]
+__all__ = ["closest_approach", "contact_duration", "surface_at", "symmetric_energy", "timeline"]
 
 
 def _rotation(w, dt):
@@ -231,3 +231,47 @@ def surface_at(record, sphere, time, theta, phi):
     points = radius * points @ world.T
     shape = theta.shape
     return points.reshape(*shape, 3), (np.linalg.norm(points, axis=1) - radius).reshape(shape)
+
+
+def symmetric_energy(record, axis=None):
+    """Each sphere's vibrational energy after the collision, in total and in the modes
+    symmetric about an axis (default: the initial line of centres).
+
+    Within a degenerate group (n, l) the mode symmetric about the unit vector d (body
+    frame) is Σ_m Y_nm(d) u_nm · √(4π/(2n+1)) (the addition theorem), so its coordinate
+    is the projection c = √(4π/(2n+1)) Σ_m Y_nm(d) q_nm and its energy M(ċ² + ω²c²)/2.
+    A head-on collision whose contact pressure is symmetric about the line of centres
+    can excite nothing else.
+
+    Returns
+    -------
+    numpy.ndarray
+        Shape (2, 2): per sphere, (total, symmetric) vibrational energy after the last
+        δ-collision.
+    """
+    from .surface import harmonics
+
+    centres = record.initial_centre.values
+    axis = centres[1] - centres[0] if axis is None else np.asarray(axis, dtype=float)
+    axis = axis / np.linalg.norm(axis)
+    out = np.zeros((2, 2))
+    last = record.sizes["contact"] - 1
+    for i in range(2):
+        q = record[f"q{i + 1}"].values[last]
+        qdot = record[f"p{i + 1}"].values[last] / float(record.attrs["masses"][i])
+        omega = record[f"omega_{i + 1}"].values
+        n, m, overtone = (record[f"{k}_{i + 1}"].values for k in ("n", "m", "l"))
+        mass = float(record.attrs["masses"][i])
+        out[i, 0] = 0.5 * mass * float(np.sum(qdot**2 + (omega * q) ** 2))
+        if record.attrs["model"] == "axisymmetric":  # its modes are the symmetric ones
+            out[i, 1] = out[i, 0]
+            continue
+        d = record.frame.values[last, i].T @ axis
+        theta, phi = math.acos(max(-1.0, min(1.0, d[2]))), math.atan2(d[1], d[0])
+        y = harmonics(int(n.max()), theta, phi)[0, :, 0]  # Y_nm(d)
+        weight = y[n * n + n + m] * np.sqrt(4 * np.pi / (2 * n + 1))
+        for key in set(zip(n.tolist(), overtone.tolist(), strict=True)):
+            group = (n == key[0]) & (overtone == key[1])
+            c, cdot = float(weight[group] @ q[group]), float(weight[group] @ qdot[group])
+            out[i, 1] += 0.5 * mass * (cdot**2 + (omega[group][0] * c) ** 2)
+    return out
