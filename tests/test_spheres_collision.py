@@ -261,7 +261,7 @@ def test_thesis_units_of_unequal_spheres():
         (dict(v=0.1, b=2.5), "b must be in"),
         (dict(v=0.1, radii=(1.0, -1.0)), "radii must be"),
         (dict(v=0.1, search="adaptive"), "search must be"),
-        (dict(v=0.1, model="axisymmetric"), "model must be"),
+        (dict(v=0.1, model="hertz"), "model must be"),
         (dict(v=0.1, initial_excitation=-1.0), "initial_excitation must be"),
     ],
 )

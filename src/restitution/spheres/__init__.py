@@ -7,7 +7,7 @@ References
    Göttingen (2000).
 """
 
-from . import hertz
+from . import first_order, hertz
 from .collision import collide, least_gap, thesis_units
 from .lamb_modes import lamb_spectrum, radial_functions
 from .surface import ModeSet, mode_set
@@ -17,6 +17,7 @@ __all__ = [
     "ModeSet",
     "closest_approach",
     "collide",
+    "first_order",
     "hertz",
     "lamb_spectrum",
     "least_gap",

@@ -1,0 +1,174 @@
+"""The first-order model: the Hertz force pulse drives the free sphere's modes (Rayleigh).
+
+To first order in the energy given to the vibrations, a head-on collision of two quiet
+spheres is Hertz' quasistatic one (App. C): the overlap δ(t) of μδ̈ = −F(δ), a pulse of
+duration τ, with the pressure p(r) = (3F/(2πa²)) √(1 − r²/a²) on the contact disc of
+radius a = √(δL/2). That pressure drives each sphere's modes symmetric about the line of
+centres (m = 0 about it) with the generalised force
+
+    Q_ν(t) = −∫ p(r, t) u_ν·ẑ dA = −F(t) w_ν(a(t)),
+    w_ν(a) = ∫₀^a (3/(2πa²)) √(1 − r²/a²) u_ν·ẑ(θ(r)) 2πr dr,  sin θ = r/R,
+
+(ẑ the polar axis, pointing at the other sphere; u_ν·ẑ = U Ȳ_n cos θ − V Ȳ_n' sin θ on
+the surface), and a mode that starts at rest keeps the energy
+
+    E_ν = |∫ Q_ν(t) e^{iω_ν t} dt|² / (2M)
+
+(M q̈ + Mω²q = Q with ∫ρ u·u dV = M). The vibrational energy of both spheres against
+the kinetic energy μv²/2 of the approach gives 1 − ε². This is Rayleigh's estimate
+(ref. [Ray06] of the thesis) made quantitative: it needs no δ-collisions, and its mode
+sum converges with ω_max because the pulse's spectrum falls off beyond 1/τ and the
+contact disc averages out the modes finer than a.
+
+References
+----------
+.. [1] T. Aspelmeier, *Microscopic models of energy dissipation by internal degrees
+   of freedom in particle collisions*, Dissertation, Georg-August-Universität
+   Göttingen (2000), ch. 5.3, App. C.
+.. [2] Lord Rayleigh, On the production of vibrations by forces of relatively long
+   duration, with application to the theory of collisions, Phil. Mag. 11, 283 (1906).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numba
+import numpy as np
+from scipy.integrate import solve_ivp
+
+from . import hertz
+from .axisymmetric import legendre_axis
+from .collision import _mode_set
+
+__all__ = ["hertz_pulse", "restitution_coefficient"]
+
+#: Points of the Gauss–Legendre rule over the contact disc (in r/a).
+_DISC_POINTS = 24
+#: Contact radii at which the disc couplings are tabulated.
+_RADII = 257
+
+
+def hertz_pulse(v, *, points=4001, radii=(1.0, 1.0), masses=(1.0, 1.0), c_t=(1.0, 1.0),
+                sigma=(1 / 3, 1 / 3)):  # fmt: skip
+    """The Hertz collision μδ̈ = −F(δ) at approach speed v, on ``points`` equal steps.
+
+    Returns times t, the overlap δ(t) and the force F(t) from first touch to separation.
+    """
+    keys = dict(radii=radii, masses=masses, c_t=c_t, sigma=sigma)
+    m1, m2 = masses
+    mu = m1 * m2 / (m1 + m2)
+    tau = float(hertz.contact_duration(v, **keys))
+
+    def rhs(t, y):
+        return [y[1], -float(hertz.force(y[0], **keys)) / mu]
+
+    times = np.linspace(0.0, tau, points)
+    sol = solve_ivp(rhs, (0.0, tau), [0.0, float(v)], method="DOP853", t_eval=times,
+                    rtol=1e-12, atol=1e-16, first_step=1e-6 * tau)  # fmt: skip
+    delta = np.maximum(sol.y[0], 0.0)
+    return times, delta, hertz.force(delta, **keys)
+
+
+@numba.njit(cache=True, nogil=True)
+def _disc_kernel(n_max, radius, contact_radius, x, weights, degree, radial, tangential, out):
+    leg = np.empty((3, n_max + 1))
+    for j in range(contact_radius.shape[0]):
+        for k in range(x.shape[0]):
+            theta = math.asin(min(contact_radius[j] * x[k] / radius, 1.0))
+            legendre_axis(n_max, theta, leg)
+            cs, sn = math.cos(theta), math.sin(theta)
+            for i in range(degree.shape[0]):
+                n = degree[i]
+                u_z = radial[i] * leg[0, n] * cs - tangential[i] * leg[1, n] * sn
+                out[i, j] += weights[k] * u_z
+
+
+def _disc_couplings(modes, contact_radius):
+    """w_ν(a) for every mode (rows) at every contact radius a (columns): the Hertz
+    pressure's average of u_ν·ẑ over the disc, by Gauss–Legendre in r/a."""
+    nodes, weights = np.polynomial.legendre.leggauss(_DISC_POINTS)
+    # ∫ (3/(2πa²)) √(1 − r²/a²) f 2πr dr = ∫₀¹ 3 √(1 − x²) f x dx with x = r/a; with
+    # x = √(1 − s²) it is ∫₀¹ 3 s² f ds, smooth at the rim where √(1 − x²) is not
+    s = 0.5 * (nodes + 1.0)
+    x = np.sqrt(1.0 - s * s)
+    w = 1.5 * weights * s * s
+    contact_radius = np.ascontiguousarray(contact_radius, dtype=float)
+    out = np.zeros((len(modes), contact_radius.size))
+    _disc_kernel(modes.n_max, modes.radius, contact_radius, x, w, modes.n.astype(np.int64),
+                 modes.surface_radial, modes.surface_tangential, out)  # fmt: skip
+    return out
+
+
+def restitution_coefficient(v, omega_max, *, sigma=1 / 3, points=4001, by_mode=False):
+    """ε of a head-on collision of two identical spheres in the first-order model.
+
+    Parameters
+    ----------
+    v : float
+        Approach speed in the units (5.4)–(5.6) (c_t = 1).
+    omega_max : float
+        The modes of Ω_ωmax symmetric about the line of centres (m = 0 about it).
+    sigma : float
+        Poisson number.
+    points : int
+        Time steps of the pulse; its Fourier integrals are exact for the piecewise
+        linear Q_ν (no condition on ω_ν·τ/points).
+    by_mode : bool
+        Also return the energy each mode of one sphere keeps.
+
+    Returns
+    -------
+    float, or (float, (ω_ν, n_ν, E_ν))
+        ε = √(1 − E_vib/(μv²/2)); with ``by_mode`` also each mode's frequency, degree
+        and kept energy (one sphere).
+    """
+    modes = _mode_set(float(omega_max), None, float(sigma), 1.0).axisymmetric()
+    sig = (float(sigma), float(sigma))
+    times, delta, force = hertz_pulse(v, points=points, sigma=sig)
+    a = hertz.contact_radius(delta)
+    # w_ν is smooth in a: tabulated on _RADII radii and interpolated linearly in a²
+    # (∝ δ, the variable in which it is closest to linear)
+    table_a = np.sqrt(np.linspace(0.0, 1.0, _RADII)) * a.max()
+    table = _disc_couplings(modes, table_a)
+    position = np.interp(a * a, table_a * table_a, np.arange(_RADII))
+    low = np.minimum(position.astype(np.int64), _RADII - 2)
+    frac = position - low
+    couplings = table[:, low] * (1 - frac) + table[:, low + 1] * frac
+    q = -force[None, :] * couplings  # Q_ν(t), (modes, times)
+    amplitude = _fourier(q, times, modes.omega)
+    energy = 0.5 * np.abs(amplitude) ** 2  # M = 1
+    kinetic = 0.25 * v * v  # μ = 1/2
+    loss = 2.0 * float(energy.sum()) / kinetic  # both spheres
+    eps = math.sqrt(1.0 - loss) if loss < 1 else math.nan
+    if by_mode:
+        return eps, (modes.omega, modes.n, energy)
+    return eps
+
+
+def _fourier(values, times, omega):
+    """∫ f(t) e^{iωt} dt of each row of ``values`` (one ω per row), f piecewise linear
+    between the times: exact per panel, so no condition on ω dt."""
+    h = np.diff(times)[None, :]
+    f0, f1 = values[:, :-1], values[:, 1:]
+    w = np.asarray(omega, dtype=float)[:, None]
+    x = w * h
+    small = np.abs(x) < 0.1
+    xs = np.where(small, 1.0, x)
+    ex = np.exp(1j * xs)
+    # ∫₀^h e^{iωs} ds and ∫₀^h (s/h) e^{iωs} ds with x = ωh: closed forms, and for small
+    # x (where they cancel) their series Σ (ix)^k/(k+1)! and Σ (ix)^k/(k!(k+2)), to 1e-14
+    a0 = h * (ex - 1) / (1j * xs)
+    a1 = h * (-1j * ex / xs + (ex - 1) / xs**2)
+    if np.any(small):
+        s0 = np.zeros_like(a0)
+        s1 = np.zeros_like(a1)
+        term = np.ones_like(a0)
+        for k in range(10):
+            s0 += term / (k + 1)
+            s1 += term / (k + 2)
+            term = term * 1j * x / (k + 1)
+        a0 = np.where(small, h * s0, a0)
+        a1 = np.where(small, h * s1, a1)
+    start = np.exp(1j * w * times[None, :-1])
+    return np.sum(start * (f0 * a0 + (f1 - f0) * a1), axis=1)

@@ -1,0 +1,74 @@
+"""The first-order model: the Hertz pulse drives the free modes (Rayleigh's estimate)."""
+
+import math
+
+import numpy as np
+import pytest
+from scipy.integrate import solve_ivp
+
+from restitution.spheres import first_order, hertz, mode_set
+
+
+def test_fourier_integral_is_exact_for_piecewise_linear_functions():
+    """∫₀¹ f(t) e^{iωt} dt of a piecewise linear f on three panels, at ω dt from 1e-5 to
+    far beyond 1, against scipy's QAWO quadrature of the cosine and sine parts."""
+    from scipy.integrate import quad
+
+    t = np.array([0.0, 0.3, 0.55, 1.0])
+    f = np.array([0.2, 1.0, -0.4, 0.7])
+    omega = np.array([1e-5, 0.05, 0.7, 40.0, 900.0])
+    got = first_order._fourier(np.tile(f, (omega.size, 1)), t, omega)
+
+    def line(s):
+        return np.interp(s, t, f)
+
+    panels = list(zip(t[:-1], t[1:], strict=True))
+    for w, value in zip(omega, got, strict=True):
+        re = sum(quad(line, a, b, weight="cos", wvar=w)[0] for a, b in panels)
+        im = sum(quad(line, a, b, weight="sin", wvar=w)[0] for a, b in panels)
+        assert value == pytest.approx(complex(re, im), rel=1e-12, abs=1e-15)
+
+
+def test_the_pulse_is_hertz_collision():
+    t, delta, force = first_order.hertz_pulse(0.05)
+    assert t[-1] == pytest.approx(hertz.contact_duration(0.05), rel=1e-14)
+    assert delta.max() == pytest.approx(hertz.max_overlap(0.05), rel=1e-5)
+    assert abs(delta[-1]) < 1e-9 * delta.max()
+    np.testing.assert_allclose(force, hertz.force(delta), rtol=1e-15)
+
+
+def test_disc_couplings_tend_to_the_pole_value_and_fall_for_fine_modes():
+    modes = mode_set(30.0).axisymmetric()
+    small, large = first_order._disc_couplings(modes, np.array([1e-6, 0.3])).T
+    pole = modes.surface_radial * np.sqrt((2 * modes.n + 1) / (4 * math.pi))
+    np.testing.assert_allclose(small, pole, rtol=1e-9)
+    fine = modes.n >= 15
+    assert np.all(np.abs(large[fine]) < 0.3 * np.abs(pole[fine]))
+
+
+def test_kept_energy_is_that_of_a_driven_oscillator():
+    """The lowest mode driven by Q(t) = −F(t) w(a(t)), integrated as M(q̈ + ω²q) = Q
+    (scipy's DOP853 from rest): its final energy is the Fourier formula's."""
+    v = 0.1
+    eps, (omega, n, energy) = first_order.restitution_coefficient(v, 8.0, by_mode=True)
+    modes = mode_set(8.0).axisymmetric()
+    k = int(np.argmin(omega))
+    t, delta, force = first_order.hertz_pulse(v)
+    w = first_order._disc_couplings(modes, hertz.contact_radius(delta))[k]
+
+    def rhs(time, y):
+        q = -np.interp(time, t, force * w)
+        return [y[1], q - omega[k] ** 2 * y[0]]
+
+    sol = solve_ivp(rhs, (0, t[-1]), [0.0, 0.0], method="DOP853", rtol=1e-11, atol=1e-16,
+                    max_step=t[-1] / 2000)  # fmt: skip
+    q, qdot = sol.y[:, -1]
+    assert 0.5 * (qdot**2 + (omega[k] * q) ** 2) == pytest.approx(energy[k], rel=1e-6)
+    assert 0 < 1 - eps * eps < 0.05
+
+
+def test_the_mode_sum_converges_with_omega_max():
+    """No ω_max problem: Ω₂₀ and Ω₄₀ agree on 1 − ε² to 1 % at v = 0.02."""
+    loss = [1 - first_order.restitution_coefficient(0.02, w) ** 2 for w in (20.0, 40.0)]
+    assert loss[1] == pytest.approx(loss[0], rel=1e-2)
+    assert 1e-4 < loss[1] < 1e-2
