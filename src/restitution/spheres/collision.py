@@ -467,7 +467,7 @@ def collide(omega_max, v, *, b=0.0, radii=(1.0, 1.0), n_max=None, sigma=1 / 3,
     rdot0 = second.velocity - first.velocity
     normal0 = None
     rows = []
-    t, t_prev, steps, overshoots = 0.0, 0.0, 0, 0
+    t, t_prev, steps, overshoots, stalls = 0.0, 0.0, 0, 0, 0
     minima = np.zeros((1, 4))
     while steps < max_steps:
         steps += 1
@@ -476,7 +476,15 @@ def collide(omega_max, v, *, b=0.0, radii=(1.0, 1.0), n_max=None, sigma=1 / 3,
         minima, world, c1, c2 = _gap_search(pair, t, minima[:, 1:3], spheres)
         if minima[0, 0] < -tolerance:  # landed in an overlap: back to the first zero
             overshoots += 1
+            t_over = t
             t, minima, world = _back_to_contact(pair, spheres, t_prev, t, minima, tolerance)
+            stalls = stalls + 1 if t <= t_prev else 0
+            if stalls > _MAX_STALLS:
+                raise RuntimeError(
+                    f"the contact search stalls at t = {t:.12g}: G stays >= 0 up to this "
+                    f"time and jumps to {float(minima[0, 0]):.3g} < 0 by t = {t_over:.12g} "
+                    "without touching in between (an overlap the search did not track)"
+                )
         g, xi, rate = minima[0, 0], minima[0, 1:3], minima[0, 3]
         if g <= tolerance and rate < 0:
             collision = _ring_collision if pair.axisymmetric else _delta_collision
@@ -566,6 +574,9 @@ _GRID_STARTS = 4
 #: the sign changes of g'(ρ).
 _AXIS_POINTS = 200
 _KEEP_MINIMA = 6
+#: Overshoots in a row whose recovery finds no touching and returns to the start of the
+#: step before the collision is given up.
+_MAX_STALLS = 5
 
 
 def _surface_point(sphere, t, theta, phi):
