@@ -363,9 +363,11 @@ def collide(omega_max, v, *, b=0.0, radii=(1.0, 1.0), n_max=None, sigma=1 / 3,
         times it): the tiny random excitation that breaks the symmetry (ch. 5.2 step 1).
     seed : int or numpy.random.SeedSequence
         Seed of that excitation.
-    model : {"full"}
-        The model of the spheres: every mode of the set (the reduced models of the Hertz
-        comparison will be further values).
+    model : {"full", "axisymmetric"}
+        The model of the spheres: every mode of the set, or (head-on only, b = 0) the
+        modes symmetric about the line of centres, m = 0 about it, with δ-collisions on
+        whole rings (:mod:`.axisymmetric`): exact while the collision stays symmetric,
+        with a fraction of the modes (37 of 393 at Ω₁₅).
     record : bool
         Also store the time series (:func:`~restitution.spheres.timeline`) and the full
         state after every δ-collision; ``False`` keeps the per-contact scalars only.
