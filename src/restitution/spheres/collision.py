@@ -74,16 +74,6 @@ def thesis_units(radii, masses, c_t):
 
 
 @numba.njit(cache=True, nogil=True)
-def _contract(harmonic, radial, tangential, q, s_coef, t_coef):
-    """S and T coefficients per harmonic: Σ over the overtones l of q U(1), q V(1)."""
-    s_coef[:] = 0.0
-    t_coef[:] = 0.0
-    for i in range(q.shape[0]):
-        s_coef[harmonic[i]] += q[i] * radial[i]
-        t_coef[harmonic[i]] += q[i] * tangential[i]
-
-
-@numba.njit(cache=True, nogil=True)
 def _contract_free(dt, q, p, mass, omega, harmonic, radial, tangential, s_coef, t_coef,
                    s_rate, t_rate):  # fmt: skip
     """S, T and their rates at time dt after the state (q, p), each mode a free oscillator

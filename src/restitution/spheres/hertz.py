@@ -45,6 +45,7 @@ import math
 
 import numpy as np
 
+from .collision import _check_pair
 from .lamb_modes import _check_sigma
 
 __all__ = [
@@ -60,13 +61,6 @@ __all__ = [
 DURATION_FACTOR = 4 * math.sqrt(math.pi) * math.gamma(0.4) / (5 * math.gamma(0.9))
 
 
-def _pair(name, value, positive=True):
-    pair = tuple(float(x) for x in value)
-    if len(pair) != 2 or not all(math.isfinite(x) and (x > 0 or not positive) for x in pair):
-        raise ValueError(f"{name} must be two finite positive numbers (got {value!r})")
-    return pair
-
-
 def _length(radii):
     r1, r2 = radii
     return 2 * r1 * r2 / (r1 + r2)
@@ -77,7 +71,11 @@ def constant_d(*, radii=(1.0, 1.0), masses=(1.0, 1.0), c_t=(1.0, 1.0), sigma=(1 
 
     π(1 − σ) for two identical spheres in the units (5.4)–(5.6).
     """
-    radii, masses, c_t = _pair("radii", radii), _pair("masses", masses), _pair("c_t", c_t)
+    radii, masses, c_t = (
+        _check_pair("radii", radii),
+        _check_pair("masses", masses),
+        _check_pair("c_t", c_t),
+    )
     sigma = tuple(_check_sigma(s) for s in sigma)
     terms = zip(sigma, radii, masses, c_t, strict=True)
     return 0.5 * math.pi * sum((1 - s) * r**3 / (m * c * c) for s, r, m, c in terms)
@@ -92,7 +90,7 @@ def _overlap(delta):
 
 def force(delta, *, radii=(1.0, 1.0), masses=(1.0, 1.0), c_t=(1.0, 1.0), sigma=(1 / 3, 1 / 3)):
     """The repulsion F(δ) of (C.2); 0 where δ ≤ 0 (apart)."""
-    length = _length(_pair("radii", radii))
+    length = _length(_check_pair("radii", radii))
     d = constant_d(radii=radii, masses=masses, c_t=c_t, sigma=sigma)
     return (_overlap(delta) / length) ** 1.5 * length**2 / (math.sqrt(2.0) * d)
 
@@ -100,7 +98,7 @@ def force(delta, *, radii=(1.0, 1.0), masses=(1.0, 1.0), c_t=(1.0, 1.0), sigma=(
 def potential_energy(delta, *, radii=(1.0, 1.0), masses=(1.0, 1.0), c_t=(1.0, 1.0),
                      sigma=(1 / 3, 1 / 3)):  # fmt: skip
     """The elastic energy E_pot(δ) of (C.4); 0 where δ ≤ 0 (apart)."""
-    length = _length(_pair("radii", radii))
+    length = _length(_check_pair("radii", radii))
     d = constant_d(radii=radii, masses=masses, c_t=c_t, sigma=sigma)
     return (_overlap(delta) / length) ** 2.5 * math.sqrt(2.0) * length**3 / (5.0 * d)
 
@@ -114,8 +112,8 @@ def _speed(v):
 
 def max_overlap(v, *, radii=(1.0, 1.0), masses=(1.0, 1.0), c_t=(1.0, 1.0), sigma=(1 / 3, 1 / 3)):
     """The largest overlap of a head-on collision at approach speed v: E_pot(δ_max) = μv²/2."""
-    m1, m2 = _pair("masses", masses)
-    length = _length(_pair("radii", radii))
+    m1, m2 = _check_pair("masses", masses)
+    length = _length(_check_pair("radii", radii))
     d = constant_d(radii=radii, masses=masses, c_t=c_t, sigma=sigma)
     kinetic = 0.5 * m1 * m2 / (m1 + m2) * _speed(v) ** 2
     return length * (kinetic * 5.0 * d / (math.sqrt(2.0) * length**3)) ** 0.4
@@ -133,4 +131,4 @@ def contact_duration(v, *, radii=(1.0, 1.0), masses=(1.0, 1.0), c_t=(1.0, 1.0),
 
 def contact_radius(delta, *, radii=(1.0, 1.0)):
     """The radius a = √(δ L/2) of the contact face at overlap δ (0 where apart)."""
-    return np.sqrt(_overlap(delta) * 0.5 * _length(_pair("radii", radii)))
+    return np.sqrt(_overlap(delta) * 0.5 * _length(_check_pair("radii", radii)))

@@ -21,7 +21,7 @@ import math
 import numpy as np
 import xarray as xr
 
-from .surface import mode_set
+from .surface import harmonics, mode_set
 
 __all__ = ["closest_approach", "contact_duration", "surface_at", "symmetric_energy", "timeline"]
 
@@ -249,8 +249,6 @@ def symmetric_energy(record, axis=None):
         Shape (2, 2): per sphere, (total, symmetric) vibrational energy after the last
         δ-collision.
     """
-    from .surface import harmonics
-
     centres = record.initial_centre.values
     axis = centres[1] - centres[0] if axis is None else np.asarray(axis, dtype=float)
     axis = axis / np.linalg.norm(axis)
