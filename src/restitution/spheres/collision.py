@@ -206,11 +206,10 @@ class _Sphere:
 
 
 class _Pair:
-    """The two spheres and the gap kernels' view of them at a time."""
+    """The two spheres and the gap kernels' view of them at a time (the full model)."""
 
-    def __init__(self, first, second, axisymmetric=False):
+    def __init__(self, first, second):
         self.spheres = (first, second)
-        self.axisymmetric = axisymmetric
         self.inverse_curvature = first.radius * second.radius / (first.radius + second.radius)
         self.evaluations = 0
 
@@ -227,19 +226,64 @@ class _Pair:
         world = np.stack([e, e1, e2])
         for sphere, centre in zip(self.spheres, (c1, c2), strict=True):
             surf = sphere.surface
-            if self.axisymmetric:  # the polar axes lie on the line of centres
-                surf.centre[0] = e @ (centre - c1)
-                surf.centre[1] = e @ sphere.velocity
-            else:
-                surf.axes[:] = world @ sphere.frame_at(t)  # rows: ê, e₁, e₂ in body coordinates
-                surf.offset[:] = world @ (centre - c1)
-                surf.motion[:3] = world @ sphere.velocity
-                surf.motion[3:] = world @ sphere.spin
+            self._place(sphere, surf, centre - c1, world, t)
             if len(sphere.modes):
                 _contract_free(t - sphere.t_ref, sphere.q, sphere.p, sphere.mass, sphere.omega,
                                sphere.harmonic, sphere.radial, sphere.tangential, surf.s_coef,
                                surf.t_coef, surf.s_rate, surf.t_rate)  # fmt: skip
         return world, c1, c2
+
+    def _place(self, sphere, surf, offset, world, t):
+        """The surface bundle's frame, centre and rigid motion in the contact frame."""
+        surf.axes[:] = world @ sphere.frame_at(t)  # rows: ê, e₁, e₂ in body coordinates
+        surf.offset[:] = world @ offset
+        surf.motion[:3] = world @ sphere.velocity
+        surf.motion[3:] = world @ sphere.spin
+
+    def search(self, t, starts):
+        """Local minima of g at time ``t``, lowest first: rows (G, ξ₁, ξ₂, dG/dt), the
+        contact frame and both centres. Descends from ``starts`` (the previous minima)
+        and from a grid over the contact cap."""
+        world, c1, c2 = self.set_time(t)
+        s1, s2 = (s.surface for s in self.spheres)
+        undeformed = float(np.linalg.norm(c2 - c1)) - s1.radius - s2.radius
+        amp = sum(s.bounds()[0] for s in self.spheres)
+        minima, n_eval = self._find(s1, s2, starts, undeformed, amp)
+        self.evaluations += n_eval
+        if not len(minima):
+            raise RuntimeError(f"gap evaluation failed at t = {t:.6g}")
+        return minima, world, c1, c2
+
+    def _find(self, s1, s2, starts, undeformed, amp):
+        return contact.find_minima(s1, s2, np.ascontiguousarray(starts), _CAP_GRID,
+                                   self.inverse_curvature, undeformed, amp, _GRID_STARTS,
+                                   _KEEP_MINIMA)  # fmt: skip
+
+    def delta_collision(self, t, xi, world, mu):
+        """Apply a δ-collision at the minimiser ξ; returns its record row."""
+        return _delta_collision(self.spheres, self, t, xi, world, mu)
+
+
+class _AxisPair(_Pair):
+    """The axisymmetric model: surfaces of revolution about the line of centres, minima
+    on ρ = |ξ| alone, δ-collisions on whole rings (:mod:`.axisymmetric`)."""
+
+    def _place(self, sphere, surf, offset, world, t):
+        surf.centre[0] = world[0] @ offset
+        surf.centre[1] = world[0] @ sphere.velocity
+
+    def _find(self, s1, s2, starts, undeformed, amp):
+        known = min(axisymmetric_contact.gap(s1, s2, abs(float(r)))[0] for r in starts[:, 0])
+        cap = contact.contact_cap(known, undeformed, amp, (s1.radius, s2.radius))
+        return axisymmetric_contact.find_minima(s1, s2, cap, _AXIS_POINTS, _KEEP_MINIMA)
+
+    def delta_collision(self, t, xi, world, mu):
+        return _ring_collision(self.spheres, self, t, xi, world, mu)
+
+
+def _pair(spheres, model):
+    """The pair of the model (:data:`MODELS`)."""
+    return (_AxisPair if model == "axisymmetric" else _Pair)(*spheres)
 
 
 def _cross(a, b):
@@ -299,7 +343,7 @@ def least_gap(record, times):
                        attrs["model"])  # fmt: skip
     names = ("centre", "centre_velocity", "spin", "frame", "q", "p")
     states = [_state(record, i + 1, times, names) for i in range(2)]
-    pair = _Pair(*spheres, axisymmetric=attrs["model"] == "axisymmetric")
+    pair = _pair(spheres, attrs["model"])
     gap, rate = np.empty(times.size), np.empty(times.size)
     starts = np.zeros((1, 2))
     for k, t in enumerate(times):
@@ -307,7 +351,7 @@ def least_gap(record, times):
             sphere.centre, sphere.frame = st["centre"][k], st["frame"][k]
             sphere.q, sphere.t_ref = st["q"][k], float(t_ref[k])
             sphere.kick(st["centre_velocity"][k], st["spin"][k], st["p"][k])
-        minima, _, _, _ = _gap_search(pair, float(t), starts, spheres)
+        minima, _, _, _ = pair.search(float(t), starts)
         gap[k], rate[k] = minima[0, 0], minima[0, 3]
         starts = minima[:, 1:3]
     coords = {"time": ("time", times, {"long_name": "time", "units": "R/c_t"})}
@@ -447,7 +491,7 @@ def collide(omega_max, v, *, b=0.0, radii=(1.0, 1.0), n_max=None, sigma=1 / 3,
     second.centre = np.array([math.sqrt(reach**2 - b**2), b, 0.0])
     first.velocity = np.array([masses[1] / total_mass * v, 0.0, 0.0])
     second.velocity = np.array([-masses[0] / total_mass * v, 0.0, 0.0])
-    pair = _Pair(first, second, axisymmetric=model == "axisymmetric")
+    pair = _pair(spheres, model)
     omega_top = max((float(s.omega.max()) for s in spheres if len(s.modes)), default=0.0)
     fixed_dt = fixed_step * 2 * math.pi / omega_top if omega_top > 0 else 0.05 * start_gap / v
 
@@ -465,11 +509,11 @@ def collide(omega_max, v, *, b=0.0, radii=(1.0, 1.0), n_max=None, sigma=1 / 3,
         steps += 1
         if progress is not None and steps % 500 == 0:
             progress(steps, t, len(rows), float(minima[0, 0]))
-        minima, world, c1, c2 = _gap_search(pair, t, minima[:, 1:3], spheres)
+        minima, world, c1, c2 = pair.search(t, minima[:, 1:3])
         if minima[0, 0] < -tolerance:  # landed in an overlap: back to the first zero
             overshoots += 1
             t_over = t
-            t, minima, world = _back_to_contact(pair, spheres, t_prev, t, minima, tolerance)
+            t, minima, world = _back_to_contact(pair, t_prev, t, minima, tolerance)
             stalls = stalls + 1 if t <= t_prev else 0
             if stalls > _MAX_STALLS:
                 raise RuntimeError(
@@ -479,8 +523,7 @@ def collide(omega_max, v, *, b=0.0, radii=(1.0, 1.0), n_max=None, sigma=1 / 3,
                 )
         g, xi, rate = minima[0, 0], minima[0, 1:3], minima[0, 3]
         if g <= tolerance and rate < 0:
-            collision = _ring_collision if pair.axisymmetric else _delta_collision
-            row = collision(spheres, pair, t, xi, world, mu)
+            row = pair.delta_collision(t, xi, world, mu)
             if normal0 is None:
                 normal0 = world[0].copy()
             rows.append(row)
@@ -523,32 +566,6 @@ def collide(omega_max, v, *, b=0.0, radii=(1.0, 1.0), n_max=None, sigma=1 / 3,
                            or n in ("centre", "centre_velocity", "spin", "frame")])  # fmt: skip
     ds.attrs["wall_time_s"] = time.perf_counter() - t_start
     return ds
-
-
-def _gap_search(pair, t, starts, spheres):
-    """Local minima of g at time ``t``, lowest first: rows (G, ξ₁, ξ₂, dG/dt).
-
-    Descends from ``starts`` (the previous minima) and from the best points of a polar
-    grid over the contact cap (:func:`.contact.find_minima`).
-    """
-    world, c1, c2 = pair.set_time(t)
-    s1, s2 = (s.surface for s in spheres)
-    undeformed = float(np.linalg.norm(c2 - c1)) - spheres[0].radius - spheres[1].radius
-    amp = sum(s.bounds()[0] for s in spheres)
-    if pair.axisymmetric:
-        known = min(axisymmetric_contact.gap(s1, s2, abs(float(r)))[0] for r in starts[:, 0])
-        cap = contact.contact_cap(known, undeformed, amp, (s1.radius, s2.radius))
-        minima, n_eval = axisymmetric_contact.find_minima(s1, s2, cap, _AXIS_POINTS,
-                                                          _KEEP_MINIMA)  # fmt: skip
-        pair.evaluations += n_eval
-        return minima, world, c1, c2
-    minima, n_eval = contact.find_minima(s1, s2, np.ascontiguousarray(starts), _CAP_GRID,
-                                         pair.inverse_curvature, undeformed, amp,
-                                         _GRID_STARTS, _KEEP_MINIMA)  # fmt: skip
-    pair.evaluations += n_eval
-    if not len(minima):
-        raise RuntimeError(f"gap evaluation failed at t = {t:.6g}")
-    return minima, world, c1, c2
 
 
 def _polar_grid(rings, per_ring):
@@ -606,7 +623,7 @@ def _bounded_step(spheres, gaps, rates):
     return max(step, 1e-15)
 
 
-def _back_to_contact(pair, spheres, t_lo, t_hi, minima, tolerance):
+def _back_to_contact(pair, t_lo, t_hi, minima, tolerance):
     """First time in (t_lo, t_hi] at which the surfaces touch while approaching,
     0 ≤ G ≤ ``tolerance`` and dG/dt < 0, given G(t_lo) ≥ 0 > G(t_hi).
 
@@ -618,7 +635,7 @@ def _back_to_contact(pair, spheres, t_lo, t_hi, minima, tolerance):
     so that G is the same function of time throughout.
     """
     starts = minima[:, 1:3]
-    g_lo, _, _, _ = _gap_search(pair, t_lo, starts, spheres)
+    g_lo, _, _, _ = pair.search(t_lo, starts)
     g_lo = float(g_lo[0, 0])
     g_hi = float(minima[0, 0])
     side = 0
@@ -629,7 +646,7 @@ def _back_to_contact(pair, spheres, t_lo, t_hi, minima, tolerance):
                 t_mid = 0.5 * (t_lo + t_hi)
         else:
             t_mid = 0.5 * (t_lo + t_hi)
-        found, world, _, _ = _gap_search(pair, t_mid, starts, spheres)
+        found, world, _, _ = pair.search(t_mid, starts)
         starts = np.concatenate([found[:, 1:3], minima[:, 1:3]])[: 2 * _KEEP_MINIMA]
         g, rate = float(found[0, 0]), float(found[0, 3])
         if g < 0:
@@ -644,7 +661,7 @@ def _back_to_contact(pair, spheres, t_lo, t_hi, minima, tolerance):
             if side == 1:
                 g_hi *= 0.5
             side = 1
-    found, world, _, _ = _gap_search(pair, t_lo, starts, spheres)
+    found, world, _, _ = pair.search(t_lo, starts)
     return t_lo, found, world
 
 
