@@ -5,7 +5,7 @@ import pytest
 from scipy.optimize import brentq
 
 from restitution.spheres import mode_set
-from restitution.spheres.collision import collide, thesis_units
+from restitution.spheres.collision import _back_to_contact, collide, thesis_units
 
 FEW = dict(seed=3)  # with omega_max = 8: 64 modes per sphere, n ≤ 5
 
@@ -30,6 +30,10 @@ def test_rigid_spheres_reflect_specularly():
     v1 = ds.centre_velocity.values[0, 1] - ds.centre_velocity.values[0, 0]
     np.testing.assert_allclose(v1, v0 - 2 * (v0 @ n) * n, atol=1e-15)
     np.testing.assert_allclose(ds.spin.values, 0.0, atol=1e-15)  # X ∥ n for spheres
+    # frictionless and elastic: ε = 1 and the tangential velocity kept, β = −1 (5.2)
+    assert ds.attrs["restitution_coefficient"] == pytest.approx(1.0, abs=1e-12)
+    assert ds.attrs["tangential_restitution"] == pytest.approx(-1.0, abs=1e-12)
+    assert np.isnan(head_on.attrs["tangential_restitution"])  # no tangential part
 
 
 def _totals(ds, masses=(1.0, 1.0), radii=(1.0, 1.0)):
@@ -252,6 +256,49 @@ def test_thesis_units_of_unequal_spheres():
     assert radii == pytest.approx((0.75, 1.5))
     assert masses == pytest.approx((0.5625, 4.5))
     assert speeds == pytest.approx((1.0, 1.0))
+
+
+class _GapInTime:
+    """A stand-in pair whose least gap is G(t) = t₀ − t, approaching, with a second
+    basin the search only finds from the start (1, 1): G = t₁ − t, deeper and earlier."""
+
+    def __init__(self, t0, t1):
+        self.t0, self.t1 = t0, t1
+
+    def search(self, t, starts):
+        rows = [[self.t0 - t, 0.0, 0.0, -1.0]]
+        if any(np.allclose(s, 1.0) for s in starts):
+            rows.append([self.t1 - t, 1.0, 1.0, -1.0])
+        rows.sort()
+        return np.array(rows), np.eye(3), None, None
+
+
+def test_the_contact_search_goes_back_to_a_basin_it_did_not_track():
+    """The overshoot at t = 1 reveals a basin that crossed zero at t₁ = 0.5, before the
+    last two steps (0.6, 0.8) whose searches missed it: the recovery returns to t₁, not
+    to a zero after 0.8. If it already overlapped at the last δ-collision (t = 0), the
+    contact is reported as missed there."""
+    pair = _GapInTime(t0=0.9, t1=0.5)
+    minima = np.array([[-0.5, 1.0, 1.0, -1.0], [0.1, 0.0, 0.0, -1.0]])
+    t, found, _, missed = _back_to_contact(pair, [0.0, 0.6, 0.8], 1.0, minima, 1e-11)
+    assert not missed
+    assert t == pytest.approx(0.5, abs=1e-11)
+    assert found[0, 1] == 1.0
+    pair = _GapInTime(t0=0.9, t1=-0.1)
+    minima[0, 0] = -1.1
+    t, found, _, missed = _back_to_contact(pair, [0.0, 0.6, 0.8], 1.0, minima, 1e-11)
+    assert missed and t == 0.0 and found[0, 0] == pytest.approx(-0.1)
+
+
+def test_unequal_spheres_lose_more_than_equal_ones():
+    """R₂ = 2R₁ at v = 0.1 (ch. 5.3.2): the energy is kept, and ε is lower than for two
+    equal spheres with the same mode set (thesis: 0.9645 against 0.9848 with Ω₂₀, Ω₁₅)."""
+    radii, masses, _ = thesis_units((1.0, 2.0), (1.0, 8.0), (1.0, 1.0))
+    unequal = collide(8.0, 0.1, radii=radii, seed=1, record=False)
+    equal = collide(8.0, 0.1, seed=1, record=False)
+    assert abs(unequal.attrs["energy_error"]) < 1e-12
+    assert unequal.attrs["n_modes"][1] > unequal.attrs["n_modes"][0]  # the larger is softer
+    assert unequal.attrs["restitution_coefficient"] < equal.attrs["restitution_coefficient"] - 0.01
 
 
 @pytest.mark.parametrize(

@@ -430,8 +430,9 @@ def collide(omega_max, v, *, b=0.0, radii=(1.0, 1.0), n_max=None, sigma=1 / 3,
         per δ-collision: ``contact_time``, ``contact_distance``, ``contact_velocity``
         (relative centre velocity along the initial line of centres, after it), C, D,
         the contact point and normal, ``contact_energy`` and (with ``record``) the full
-        state after it. Attributes: ``restitution_coefficient`` (ratio of the normal
-        relative velocities after and before, ch. 5.3), ``contact_duration`` (between
+        state after it. Attributes: ``restitution_coefficient`` ε and
+        ``tangential_restitution`` β (5.2) about the line of centres at closest approach
+        (NaN for b = 0), ``contact_duration`` (between
         the two instants the centre distance equals R₁ + R₂; 0 if it never falls below),
         ``delta_collision_span`` (first to last δ-collision), ``energy_ratio``
         (translational), ``n_contacts``, ``n_steps``, ``n_gap_evaluations``,
@@ -501,9 +502,9 @@ def collide(omega_max, v, *, b=0.0, radii=(1.0, 1.0), n_max=None, sigma=1 / 3,
     e0 = total_energy()
     initial = _snapshot(spheres)
     rdot0 = second.velocity - first.velocity
-    normal0 = None
     rows = []
-    t, t_prev, steps, overshoots, stalls = 0.0, 0.0, 0, 0, 0
+    t, steps, overshoots, stalls, late, late_depth = 0.0, 0, 0, 0, 0, 0.0
+    history = [0.0]  # the times the search stepped to since the last δ-collision
     minima = np.zeros((1, 4))
     while steps < max_steps:
         steps += 1
@@ -513,8 +514,12 @@ def collide(omega_max, v, *, b=0.0, radii=(1.0, 1.0), n_max=None, sigma=1 / 3,
         if minima[0, 0] < -tolerance:  # landed in an overlap: back to the first zero
             overshoots += 1
             t_over = t
-            t, minima, world = _back_to_contact(pair, t_prev, t, minima, tolerance)
-            stalls = stalls + 1 if t <= t_prev else 0
+            t, minima, world, missed = _back_to_contact(pair, history, t, minima, tolerance)
+            if missed:  # the overlap was there at the last δ-collision: take it now, late
+                late += 1
+                late_depth = max(late_depth, -float(minima[0, 0]))
+            touching = minima[0, 0] <= tolerance and minima[0, 3] < 0
+            stalls = stalls + 1 if t <= history[-1] and not touching else 0
             if stalls > _MAX_STALLS:
                 raise RuntimeError(
                     f"the contact search stalls at t = {t:.12g}: G stays >= 0 up to this "
@@ -523,10 +528,8 @@ def collide(omega_max, v, *, b=0.0, radii=(1.0, 1.0), n_max=None, sigma=1 / 3,
                 )
         g, xi, rate = minima[0, 0], minima[0, 1:3], minima[0, 3]
         if g <= tolerance and rate < 0:
-            row = pair.delta_collision(t, xi, world, mu)
-            if normal0 is None:
-                normal0 = world[0].copy()
-            rows.append(row)
+            rows.append(pair.delta_collision(t, xi, world, mu))
+            history, stalls = [t], 0
             continue
         # the end: receding, and farther apart than the modes can reach
         sep = c2 - c1
@@ -535,7 +538,7 @@ def collide(omega_max, v, *, b=0.0, radii=(1.0, 1.0), n_max=None, sigma=1 / 3,
             np.linalg.norm(sep) - radii[0] - radii[1] > amp
         ):
             break
-        t_prev = t
+        history.append(t)
         if search == "fixed":
             t = t + fixed_dt
             continue
@@ -544,15 +547,16 @@ def collide(omega_max, v, *, b=0.0, radii=(1.0, 1.0), n_max=None, sigma=1 / 3,
         raise RuntimeError(f"no end of the collision within max_steps = {max_steps}")
 
     rdot = second.velocity - first.velocity
-    n0 = normal0 if normal0 is not None else rdot0 / np.linalg.norm(rdot0)
-    epsilon = -float(rdot @ n0) / float(rdot0 @ n0)
+    n_apse = _apse_normal(rows, rdot0)
+    epsilon, beta = _restitution(initial, spheres, n_apse, radii, b == 0)
     e1 = total_energy()
     ds = _dataset(rows, initial, spheres, dict(
-        restitution_coefficient=epsilon,
+        restitution_coefficient=epsilon, tangential_restitution=beta,
         energy_ratio=float(rdot @ rdot) / float(rdot0 @ rdot0),
         delta_collision_span=(rows[-1]["time"] - rows[0]["time"]) if rows else 0.0,
         n_contacts=len(rows), n_steps=steps, n_gap_evaluations=pair.evaluations,
-        energy_error=(e1 - e0) / e0, overshoots=overshoots,
+        energy_error=(e1 - e0) / e0, overshoots=overshoots, late_contacts=late,
+        late_contact_depth=late_depth,
         n_modes=[len(s.modes) for s in spheres], v=v, b=float(b), radii=list(radii),
         masses=list(masses), c_t=list(c_t), sigma=list(sigma), omega_max=float(omega_max),
         n_max=-1 if n_max is None else int(n_max), initial_excitation=noise, seed=str(seed),
@@ -623,21 +627,37 @@ def _bounded_step(spheres, gaps, rates):
     return max(step, 1e-15)
 
 
-def _back_to_contact(pair, t_lo, t_hi, minima, tolerance):
+def _back_to_contact(pair, history, t_hi, minima, tolerance):
     """First time in (t_lo, t_hi] at which the surfaces touch while approaching,
-    0 ≤ G ≤ ``tolerance`` and dG/dt < 0, given G(t_lo) ≥ 0 > G(t_hi).
+    0 ≤ G ≤ ``tolerance`` and dG/dt < 0, given G(t_hi) < 0; t_lo is the latest of the
+    times ``history`` (those stepped to since the last δ-collision, that one first) at
+    which G ≥ −``tolerance`` with the minima known now.
 
-    Regula falsi with the Illinois modification (superlinear where plain bisection
-    would halve the bracket 30 times), and bisection while the low end still touches:
-    just after a δ-collision G(t_lo) ≈ 0 and the surfaces recede there, so a secant
-    would only find that same receding contact again. A touching but receding point
-    moves the low end up. Every evaluation descends from the minima found at both ends,
-    so that G is the same function of time throughout.
+    A basin the search did not track at the time may already overlap at the last step:
+    the minima found at t_hi, tried there, show it, and the bracket moves back. If it
+    overlapped at the last δ-collision itself, the contact was missed: it is returned
+    there (late, G < 0) with ``missed`` true. Otherwise regula falsi with the Illinois
+    modification (superlinear where plain bisection would halve the bracket 30 times),
+    and bisection while the low end still touches: just after a δ-collision
+    G(t_lo) ≈ 0 and the surfaces recede there, so a secant would only find that same
+    receding contact again. A touching but receding point moves the low end up. Every
+    evaluation descends from the minima found at both ends, so that G is the same
+    function of time throughout.
+
+    Returns the time, the minima and contact frame there, and ``missed``.
     """
     starts = minima[:, 1:3]
-    g_lo, _, _, _ = pair.search(t_lo, starts)
-    g_lo = float(g_lo[0, 0])
     g_hi = float(minima[0, 0])
+    for t_lo in reversed(history):
+        found, world, _, _ = pair.search(t_lo, starts)
+        starts = np.concatenate([found[:, 1:3], starts])[: 2 * _KEEP_MINIMA]
+        if found[0, 0] >= -tolerance:
+            break
+        t_hi, g_hi = t_lo, float(found[0, 0])
+    else:
+        return t_lo, found, world, True
+    g_lo = float(found[0, 0])
+    known = starts
     side = 0
     for _ in range(200):
         if g_lo > tolerance and t_hi - t_lo > 1e-12 * max(1.0, t_hi):
@@ -647,7 +667,7 @@ def _back_to_contact(pair, t_lo, t_hi, minima, tolerance):
         else:
             t_mid = 0.5 * (t_lo + t_hi)
         found, world, _, _ = pair.search(t_mid, starts)
-        starts = np.concatenate([found[:, 1:3], minima[:, 1:3]])[: 2 * _KEEP_MINIMA]
+        starts = np.concatenate([found[:, 1:3], known])[: 2 * _KEEP_MINIMA]
         g, rate = float(found[0, 0]), float(found[0, 3])
         if g < 0:
             t_hi, g_hi = t_mid, g
@@ -656,13 +676,13 @@ def _back_to_contact(pair, t_lo, t_hi, minima, tolerance):
             side = -1
         else:
             if g <= tolerance and rate < 0:
-                return t_mid, found, world
+                return t_mid, found, world, False
             t_lo, g_lo = t_mid, g
             if side == 1:
                 g_hi *= 0.5
             side = 1
     found, world, _, _ = pair.search(t_lo, starts)
-    return t_lo, found, world
+    return t_lo, found, world, False
 
 
 def _delta_collision(spheres, pair, t, xi, world, mu):
@@ -773,6 +793,45 @@ def _ring_collision(spheres, pair, t, xi, world, mu):
         separation=float(heights[1] - heights[0]), normal_velocity=(phi_dot, phi_after),
         energies=np.array([s.energies() for s in spheres]), state=_snapshot(spheres),
     )  # fmt: skip
+
+
+def _apse_normal(rows, approach):
+    """The line of centres at closest approach (unit, from sphere 1 to sphere 2).
+
+    For a grazing collision the line of centres turns while the spheres touch; the
+    restitution is measured along it at closest approach, the apse of the relative orbit,
+    about which an elastic collision of frictionless bodies reflects the relative
+    velocity (so ε = 1 and β = −1 for it). Without a contact: the approach direction.
+    """
+    if not rows:
+        return approach / np.linalg.norm(approach)
+    k = int(np.argmin([r["distance"] for r in rows]))
+    centres = rows[k]["state"]
+    axis = centres[1][2] - centres[0][2]
+    return axis / np.linalg.norm(axis)
+
+
+def _restitution(initial, spheres, n, radii, head_on):
+    """Normal and tangential restitution (5.2) about the unit normal ``n``.
+
+    V is the relative velocity of the two points that would touch on rigid spheres,
+    V = (V₂ − ω₂ × R₂n) − (V₁ + ω₁ × R₁n), before (t = 0) and after the collision;
+    ε = −V′·n / V·n and β = −V′·t / V·t with t the direction of V's tangential part
+    before (NaN for a head-on collision: its tangential part is the noise's).
+    """
+
+    def contact_velocity(v1, w1, v2, w2):
+        return v2 - v1 - _cross(w2, radii[1] * n) - _cross(w1, radii[0] * n)
+
+    before = contact_velocity(initial[0][3], initial[0][4], initial[1][3], initial[1][4])
+    after = contact_velocity(spheres[0].velocity, spheres[0].spin, spheres[1].velocity,
+                             spheres[1].spin)  # fmt: skip
+    epsilon = -float(after @ n) / float(before @ n)
+    if head_on:
+        return epsilon, math.nan
+    tangential = before - float(before @ n) * n
+    t = tangential / np.linalg.norm(tangential)
+    return epsilon, -float(after @ t) / float(before @ t)
 
 
 def _snapshot(spheres):
