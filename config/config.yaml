@@ -117,3 +117,20 @@ spheres:
     steps: [0.03, 0.1, 0.3, 1.0, 3.0]   # units: period of the fastest mode (thesis: 0.1)
     seeds: [1, 2, 3]
     initial_excitation: 1.0e-6
+  # Ch. 5.3: sweeps of collisions (restitution.spheres.sweep), one job per point and
+  # seed; values over seeds are quoted as mean and spread. Cost on one core at the
+  # defaults: docs/hertz.md. Larger sets are a change of these lists: omega_max up to
+  # 100 for the axisymmetric convergence runs (3 min each), [15, 20] for size_ratio.
+  sweeps:
+    table_5_1:   {model: full, omega_max: [15, 20, 25], v: [0.02], seeds: [1, 2, 3]}
+    velocity:    {model: full, omega_max: [15], v: [0.02, 0.04, 0.08, 0.1, 0.16], seeds: [1, 2, 3]}
+    impact:      {model: full, omega_max: [15], v: [0.1], b: [0.0, 0.25, 0.5, 0.75, 1.0, 1.25, 1.5, 1.75], seeds: [1, 2]}
+    size_ratio:  {model: full, omega_max: [20], v: [0.1], radius_ratio: [2.0], seeds: [1, 2]}
+    models:      {model: [full, axisymmetric], omega_max: [15, 20, 25], v: [0.02, 0.1], seeds: [1]}
+    convergence: {model: axisymmetric, omega_max: [15, 20, 30, 40, 60], v: [0.02, 0.1], seeds: [1]}
+    # the noise is scaled down so that its energy stays below the slowest collision's
+    regime:      {model: axisymmetric, omega_max: [5, 10, 15, 20, 30], v: [0.001, 0.003, 0.01, 0.03, 0.1], seeds: [1], initial_excitation: 1.0e-9}
+  first_order:   # the first-order (Rayleigh) model, milliseconds per point
+    v: [0.005, 0.01, 0.02, 0.04, 0.08, 0.1, 0.16, 0.2]
+    omega_max: [15, 20, 25, 40, 60, 100]
+    points: 4001

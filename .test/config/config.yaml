@@ -68,3 +68,12 @@ spheres:
     closest:       {v: 0.01, omega_max: 8.0, n_max: null, noise: 1.0e-7, seed: 1}
   fig_5_6: {exaggeration: 20.0}
   fixed_step: {omega_max: 6.0, v: 0.02, steps: [0.1, 1.0], seeds: [1], initial_excitation: 1.0e-6}
+  sweeps:
+    table_5_1:   {model: full, omega_max: [6, 8], v: [0.02], seeds: [1, 2]}
+    velocity:    {model: full, omega_max: [6], v: [0.02, 0.1], seeds: [1]}
+    impact:      {model: full, omega_max: [6], v: [0.1], b: [0.0, 1.0], seeds: [1]}
+    size_ratio:  {model: full, omega_max: [6], v: [0.1], radius_ratio: [2.0], seeds: [1]}
+    models:      {model: [full, axisymmetric], omega_max: [6, 8], v: [0.02, 0.1], seeds: [1]}
+    convergence: {model: axisymmetric, omega_max: [6, 8, 10], v: [0.02], seeds: [1]}
+    regime:      {model: axisymmetric, omega_max: [6, 10], v: [0.003, 0.03], seeds: [1], initial_excitation: 1.0e-9}
+  first_order: {v: [0.01, 0.1], omega_max: [6, 10], points: 501}

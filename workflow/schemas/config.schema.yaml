@@ -334,7 +334,7 @@ properties:
     type: object
     description: "Ch. 5: elastic spheres with Lamb's vibrational modes (restitution.spheres)."
     additionalProperties: false
-    required: [sigma, modes, fig_5_1, collisions, fig_5_6, fixed_step]
+    required: [sigma, modes, fig_5_1, collisions, fig_5_6, fixed_step, sweeps, first_order]
     properties:
       sigma:
         type: number
@@ -405,7 +405,71 @@ properties:
             items: {type: integer, minimum: 0}
             description: One collision per seed, run with both searches.
           initial_excitation: {type: number, minimum: 0, description: RMS initial mode coordinate.}
+      sweeps:
+        type: object
+        description: >
+          Named sweeps of sphere collisions (restitution.spheres.sweep.grid): every
+          combination of the listed values is one job; points shared by two sweeps run
+          once. The figures of ch. 5.3 read the sweeps table_5_1 (Figs. 5.7-5.9, Table
+          5.1), velocity (Figs. 5.11-5.14), impact (Figs. 5.15, 5.16), size_ratio (Figs.
+          5.17, 5.18), models (cost against accuracy), convergence and regime.
+        required: [table_5_1, velocity, impact, size_ratio, models, convergence, regime]
+        additionalProperties: {$ref: "#/$defs/sphere_sweep"}
+      first_order:
+        type: object
+        description: The first-order (Rayleigh) model on a grid of v and omega_max (one job).
+        additionalProperties: false
+        required: [v, omega_max, points]
+        properties:
+          v:
+            type: array
+            minItems: 2
+            items: {type: number, exclusiveMinimum: 0}
+            description: Approach speeds.
+          omega_max:
+            type: array
+            minItems: 1
+            items: {type: number, exclusiveMinimum: 0}
+            description: omega_max of the mode sets.
+          points: {type: integer, minimum: 101, description: Time points of the Hertz pulse.}
 $defs:
+  sphere_sweep:
+    type: object
+    additionalProperties: false
+    required: [model, omega_max, v, seeds]
+    properties:
+      model:
+        oneOf:
+          - {type: string, enum: [full, axisymmetric]}
+          - {type: array, minItems: 1, items: {type: string, enum: [full, axisymmetric]}}
+        description: "Model(s): full (every mode) or axisymmetric (head-on only, m = 0 modes)."
+      omega_max:
+        type: array
+        minItems: 1
+        items: {type: number, minimum: 0}
+        description: omega_max of the mode sets (5.3), units c_t/L.
+      v:
+        type: array
+        minItems: 1
+        items: {type: number, exclusiveMinimum: 0}
+        description: Approach speeds, units c_t.
+      b:
+        type: array
+        minItems: 1
+        items: {type: number, minimum: 0, exclusiveMaximum: 2}
+        description: Impact parameters, units L (R1 + R2 = 2); default [0].
+      radius_ratio:
+        type: array
+        minItems: 1
+        items: {type: number, minimum: 1}
+        description: R2/R1 of one material; default [1].
+      n_max: {type: [integer, "null"], minimum: 0, description: "n_max of the mode sets; null: none."}
+      seeds:
+        type: array
+        minItems: 1
+        items: {type: integer, minimum: 0}
+        description: Seeds of the initial noise; every value is quoted as a mean over them.
+      initial_excitation: {type: number, minimum: 0, description: "RMS initial mode coordinate (default 1e-6)."}
   sphere_collision:
     type: object
     additionalProperties: false

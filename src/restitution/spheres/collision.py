@@ -211,6 +211,11 @@ class _Pair:
     def __init__(self, first, second):
         self.spheres = (first, second)
         self.inverse_curvature = first.radius * second.radius / (first.radius + second.radius)
+        # a quarter of the shortest wavelength on either surface, 2πR/(n_max + 1/2):
+        # the basins of the gap are no narrower, and the grid is this fine
+        self.spacing = min(
+            (0.5 * math.pi * s.radius / (s.modes.n_max + 0.5) for s in (first, second)
+             if len(s.modes)), default=0.0)  # fmt: skip
         self.evaluations = 0
 
     def set_time(self, t):
@@ -255,9 +260,9 @@ class _Pair:
         return minima, world, c1, c2
 
     def _find(self, s1, s2, starts, undeformed, amp):
-        return contact.find_minima(s1, s2, np.ascontiguousarray(starts), _CAP_GRID,
-                                   self.inverse_curvature, undeformed, amp, _GRID_STARTS,
-                                   _KEEP_MINIMA)  # fmt: skip
+        return contact.find_minima(s1, s2, np.ascontiguousarray(starts), _CAP_RINGS,
+                                   self.spacing, self.inverse_curvature, undeformed, amp,
+                                   _GRID_STARTS, _KEEP_MINIMA)  # fmt: skip
 
     def delta_collision(self, t, xi, world, mu):
         """Apply a δ-collision at the minimiser ξ; returns its record row."""
@@ -437,7 +442,9 @@ def collide(omega_max, v, *, b=0.0, radii=(1.0, 1.0), n_max=None, sigma=1 / 3,
         ``delta_collision_span`` (first to last δ-collision), ``energy_ratio``
         (translational), ``n_contacts``, ``n_steps``, ``n_gap_evaluations``,
         ``energy_error`` (relative), ``overshoots`` (steps that landed in an overlap,
-        then went back to the first zero), ``wall_time_s``.
+        then went back to the first zero), ``rollbacks`` (δ-collisions undone because
+        the overlap found at an overshoot was there before them: the search had not
+        tracked its basin), ``wall_time_s``.
 
     Notes
     -----
@@ -503,7 +510,7 @@ def collide(omega_max, v, *, b=0.0, radii=(1.0, 1.0), n_max=None, sigma=1 / 3,
     initial = _snapshot(spheres)
     rdot0 = second.velocity - first.velocity
     rows = []
-    t, steps, overshoots, stalls, late, late_depth = 0.0, 0, 0, 0, 0, 0.0
+    t, steps, overshoots, stalls, rollbacks = 0.0, 0, 0, 0, 0
     history = [0.0]  # the times the search stepped to since the last δ-collision
     minima = np.zeros((1, 4))
     while steps < max_steps:
@@ -515,9 +522,15 @@ def collide(omega_max, v, *, b=0.0, radii=(1.0, 1.0), n_max=None, sigma=1 / 3,
             overshoots += 1
             t_over = t
             t, minima, world, missed = _back_to_contact(pair, history, t, minima, tolerance)
-            if missed:  # the overlap was there at the last δ-collision: take it now, late
-                late += 1
-                late_depth = max(late_depth, -float(minima[0, 0]))
+            if missed:  # it overlapped at the last δ-collision already: undo that one
+                rollbacks += 1
+                if rollbacks > _MAX_ROLLBACKS:
+                    raise RuntimeError(f"more than {_MAX_ROLLBACKS} contacts found missed "
+                                       f"(the last at t = {t:.12g})")  # fmt: skip
+                rows.pop()
+                t = _restore(spheres, rows[-1] if rows else None, initial)
+                history, stalls = [t], 0
+                continue  # on from there, with the missed basin among the starts
             touching = minima[0, 0] <= tolerance and minima[0, 3] < 0
             stalls = stalls + 1 if t <= history[-1] and not touching else 0
             if stalls > _MAX_STALLS:
@@ -555,8 +568,7 @@ def collide(omega_max, v, *, b=0.0, radii=(1.0, 1.0), n_max=None, sigma=1 / 3,
         energy_ratio=float(rdot @ rdot) / float(rdot0 @ rdot0),
         delta_collision_span=(rows[-1]["time"] - rows[0]["time"]) if rows else 0.0,
         n_contacts=len(rows), n_steps=steps, n_gap_evaluations=pair.evaluations,
-        energy_error=(e1 - e0) / e0, overshoots=overshoots, late_contacts=late,
-        late_contact_depth=late_depth,
+        energy_error=(e1 - e0) / e0, overshoots=overshoots, rollbacks=rollbacks,
         n_modes=[len(s.modes) for s in spheres], v=v, b=float(b), radii=list(radii),
         masses=list(masses), c_t=list(c_t), sigma=list(sigma), omega_max=float(omega_max),
         n_max=-1 if n_max is None else int(n_max), initial_excitation=noise, seed=str(seed),
@@ -572,21 +584,15 @@ def collide(omega_max, v, *, b=0.0, radii=(1.0, 1.0), n_max=None, sigma=1 / 3,
     return ds
 
 
-def _polar_grid(rings, per_ring):
-    pts = [(0.0, 0.0)]
-    for r in range(1, rings + 1):
-        for k in range(per_ring):
-            a = 2 * math.pi * (k + 0.5 * (r % 2)) / per_ring
-            pts.append((r / rings * math.cos(a), r / rings * math.sin(a)))
-    return np.array(pts)
-
-
-_CAP_GRID = _polar_grid(4, 12)
+#: The grid over the contact cap: up to this many rings (:func:`contact.hex_rings`).
+_CAP_RINGS = contact.hex_rings(24)
 _GRID_STARTS = 4
 #: Intervals of the grid over the contact cap on which the axisymmetric model looks for
 #: the sign changes of g'(ρ).
 _AXIS_POINTS = 200
 _KEEP_MINIMA = 6
+#: δ-collisions undone because a contact before them was found missed, per collision.
+_MAX_ROLLBACKS = 100
 #: Overshoots in a row whose recovery finds no touching and returns to the start of the
 #: step before the collision is given up.
 _MAX_STALLS = 5
@@ -636,7 +642,7 @@ def _back_to_contact(pair, history, t_hi, minima, tolerance):
     A basin the search did not track at the time may already overlap at the last step:
     the minima found at t_hi, tried there, show it, and the bracket moves back. If it
     overlapped at the last δ-collision itself, the contact was missed: it is returned
-    there (late, G < 0) with ``missed`` true. Otherwise regula falsi with the Illinois
+    there (G < 0) with ``missed`` true, and :func:`collide` undoes that δ-collision. Otherwise regula falsi with the Illinois
     modification (superlinear where plain bisection would halve the bracket 30 times),
     and bisection while the low end still touches: just after a δ-collision
     G(t_lo) ≈ 0 and the surfaces recede there, so a secant would only find that same
@@ -832,6 +838,20 @@ def _restitution(initial, spheres, n, radii, head_on):
     tangential = before - float(before @ n) * n
     t = tangential / np.linalg.norm(tangential)
     return epsilon, -float(after @ t) / float(before @ t)
+
+
+def _restore(spheres, row, initial):
+    """Put the spheres back into the state after the δ-collision ``row`` (None: the
+    initial state ``initial`` at t = 0); returns that time."""
+    t = row["time"] if row is not None else 0.0
+    for sphere, (q, p, centre, velocity, spin, frame) in zip(
+        spheres, row["state"] if row is not None else initial, strict=True
+    ):
+        sphere.q, sphere.p, sphere.centre = q.copy(), p.copy(), centre.copy()
+        sphere.velocity, sphere.spin, sphere.frame = velocity.copy(), spin.copy(), frame.copy()
+        sphere.t_ref = t
+        sphere._bounds = None
+    return t
 
 
 def _snapshot(spheres):

@@ -412,19 +412,21 @@ def _is_new(rows, n_rows, x1, x2, distinct):
 
 
 @numba.njit(cache=True, nogil=True)
-def find_minima(s1, s2, starts, unit_grid, inverse_curvature, undeformed_gap, amplitude,
-                grid_starts, keep):  # fmt: skip
+def find_minima(s1, s2, starts, rings, spacing, inverse_curvature, undeformed_gap,
+                amplitude, grid_starts, keep):  # fmt: skip
     """Local minima of g at the surfaces' present state, lowest first.
 
     Descends from ``starts``, rows (ξ₁, ξ₂): the previous minima (each descent starts
     from the undeformed inverse Hessian ``inverse_curvature``: the one a previous descent
     ended with is long along the flat directions of a flattened contact and throws the
     first step far). Then from the ``grid_starts`` best points, at least 0.3 cap
-    apart (by estimates of g, :func:`height`), of ``unit_grid`` scaled to the contact cap
-    (:func:`contact_cap` of the least
-    gap at the starts, ``undeformed_gap`` and the modes' largest displacement
-    ``amplitude``); a descent from the grid stops once it comes within 0.05 cap of a
-    minimum already found (it would end there). Keeps up to ``keep`` distinct minima.
+    apart (by estimates of g, :func:`height`), of a grid over the contact cap
+    (:func:`contact_cap` of the least gap at the starts, ``undeformed_gap`` and the
+    modes' largest displacement ``amplitude``): the rings of :func:`hex_rings` (table
+    ``rings``), as many as put them at most ``spacing`` apart (at least 4), so that a
+    basin as wide as ``spacing`` holds a grid point; a descent from the grid stops once
+    it comes within 0.05 cap of a minimum already found (it would end there). Keeps up
+    to ``keep`` distinct minima.
 
     Returns rows (G, ξ₁, ξ₂, dG/dt), lowest G first, and the number of evaluations of g.
     """
@@ -446,7 +448,15 @@ def find_minima(s1, s2, starts, unit_grid, inverse_curvature, undeformed_gap, am
     if g0 == math.inf:
         g0 = math.nan
     cap = contact_cap(g0, undeformed_gap, amplitude, (s1.radius, s2.radius))
-    grid = unit_grid * cap
+    n_rings = int(rings[-1, 0])
+    if spacing > 0 and cap / spacing < n_rings:
+        n_rings = max(_MIN_RINGS, int(math.ceil(cap / spacing)))
+    n_points = 1 + 3 * n_rings * (n_rings + 1)
+    grid = np.empty((n_points, 2))
+    for k in range(n_points):
+        r = rings[k, 0] / n_rings * cap
+        grid[k, 0] = r * rings[k, 1]
+        grid[k, 1] = r * rings[k, 2]
     # estimates suffice to choose where to descend from; they cost a third
     values = gap_grid(s1, s2, grid, math.inf)
     evaluations += grid.shape[0]
@@ -485,6 +495,22 @@ def find_minima(s1, s2, starts, unit_grid, inverse_curvature, undeformed_gap, am
             out[n_out, 3] = gap_rate(s1, s2, found[k, 1], found[k, 2])
             n_out += 1
     return out[:n_out], evaluations
+
+
+#: Fewest rings of the grid over the contact cap.
+_MIN_RINGS = 4
+
+
+def hex_rings(n_rings):
+    """Rows (ring, cos α, sin α) of a grid over the unit disc: the centre and ring r of
+    6r points (hexagonal packing, rings ordered outwards), so that the first
+    1 + 3n(n+1) rows with radii r/n cover the disc evenly at spacing ≈ 1/n."""
+    rows = [(0.0, 1.0, 0.0)]
+    for r in range(1, n_rings + 1):
+        for k in range(6 * r):
+            a = 2 * math.pi * (k + 0.5 * (r % 2)) / (6 * r)
+            rows.append((float(r), math.cos(a), math.sin(a)))
+    return np.array(rows)
 
 
 #: A descent from the grid that comes this close to a known minimum, in units of the
