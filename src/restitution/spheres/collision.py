@@ -642,8 +642,9 @@ def _back_to_contact(pair, history, t_hi, minima, tolerance):
     A basin the search did not track at the time may already overlap at the last step:
     the minima found at t_hi, tried there, show it, and the bracket moves back. If it
     overlapped at the last δ-collision itself, the contact was missed: it is returned
-    there (G < 0) with ``missed`` true, and :func:`collide` undoes that δ-collision. Otherwise regula falsi with the Illinois
-    modification (superlinear where plain bisection would halve the bracket 30 times),
+    there (G < 0) with ``missed`` true, and :func:`collide` undoes that δ-collision.
+    Otherwise regula falsi with the Illinois modification (superlinear where plain
+    bisection would halve the bracket 30 times),
     and bisection while the low end still touches: just after a δ-collision
     G(t_lo) ≈ 0 and the surfaces recede there, so a secant would only find that same
     receding contact again. A touching but receding point moves the low end up. Every
