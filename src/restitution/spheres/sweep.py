@@ -95,8 +95,16 @@ def grid(*, model, omega_max, v, b=0.0, radius_ratio=1.0, n_max=None, seeds=(1,)
     :class:`Point` objects, in the order of the arguments."""
     axes = [_values(x) for x in (model, omega_max, v, b, radius_ratio, n_max, seeds)]
     return [
-        Point(m, float(w), float(speed), float(bb), float(r), None if n is None else int(n),
-              int(s), float(initial_excitation))  # fmt: skip
+        Point(
+            m,
+            float(w),
+            float(speed),
+            float(bb),
+            float(r),
+            None if n is None else int(n),
+            int(s),
+            float(initial_excitation),
+        )  # fmt: skip
         for m, w, speed, bb, r, n, s in itertools.product(*axes)
     ]
 
@@ -138,10 +146,11 @@ def summarise(record, *, times=None):
         ``max_overlap``, ``peak_potential`` (of E_tot − E_kin), ``potential_exponent``
         (of E_tot − E_kin ∝ δ^a, fitted at the δ-collisions of the approach from 30 to
         90 % of the largest overlap: 2 harmonic, 5/2 Hertz), ``vibration_kept`` (per
-        sphere, the modes' energy after less before), ``rotation_peak`` and ``rotation_kept`` (both spheres'
-        rotational energy, largest and after), ``dominant_period`` (per sphere, 2π/ω of
-        the mode that gained most), ``n_contacts``, ``overshoots``, ``rollbacks``,
-        ``energy_error``, ``wall_time_s``, ``n_modes`` (per sphere).
+        sphere, the modes' energy after less before), ``rotation_peak`` and
+        ``rotation_kept`` (both spheres' rotational energy, largest and after),
+        ``dominant_period`` (per sphere, 2π/ω of the mode that gained most),
+        ``n_contacts``, ``overshoots``, ``rollbacks``, ``energy_error``,
+        ``wall_time_s``, ``n_modes`` (per sphere).
     """
     a = record.attrs
     masses = np.asarray(a["masses"], dtype=float)
