@@ -107,3 +107,91 @@ rule spheres_figure:
 register_targets(
     [f"{RESULTS}/figures/{f}.{ext}" for f in SPHERES_FIGURE_INPUT for ext in ("png", "pdf")]
 )
+
+
+# --------------------------------------------------------------------------------------
+# Ch. 5.3: sweeps in v, b and R2/R1 over three models (restitution.spheres.sweep);
+# one job per point and seed, points shared between sweeps run once
+# --------------------------------------------------------------------------------------
+
+import re
+from dataclasses import asdict
+
+from restitution.spheres.sweep import grid as sphere_grid
+
+SPHERE_SWEEPS = {name: sphere_grid(**spec) for name, spec in config["spheres"]["sweeps"].items()}
+SPHERE_POINTS = {p.name: p for points in SPHERE_SWEEPS.values() for p in points}
+
+
+def sphere_point_files(sweep=None):
+    """The point files of one sweep (all sweeps: None), in the sweep's order."""
+    points = SPHERE_POINTS.values() if sweep is None else SPHERE_SWEEPS[sweep]
+    return [f"{RESULTS}/spheres/points/{p.name}.nc" for p in points]
+
+
+def sphere_point_minutes(point):
+    """A generous runtime (minutes) for the scheduler: the cost grows like omega_max^4
+    for the full model (modes ~ omega^3, delta-collisions ~ omega) and like omega^3
+    axisymmetric; R2/R1 multiplies the larger sphere's modes by its cube."""
+    w = max(point.omega_max, 1.0) / 25.0
+    full = 2.0 * w**4 * point.radius_ratio**3
+    return int(5 + 5 * (full if point.model == "full" else 0.1 * w**3))
+
+
+rule spheres_point:
+    """One collision of a sweep, summarised (restitution.spheres.sweep.summarise)."""
+    output:
+        f"{RESULTS}/spheres/points/{{point}}.nc",
+    log:
+        f"{RESULTS}/logs/spheres_point_{{point}}.log",
+    wildcard_constraints:
+        point="|".join(re.escape(name) for name in SPHERE_POINTS),
+    params:
+        point=lambda wc: asdict(SPHERE_POINTS[wc.point]),
+        sigma=config["spheres"]["sigma"],
+    threads: 1  # the simulator is serial: sweeps parallelise over points
+    resources:
+        mem_mb=3000,
+        runtime=lambda wc: sphere_point_minutes(SPHERE_POINTS[wc.point]),
+    script:
+        "../scripts/spheres_point.py"
+
+
+rule spheres_first_order:
+    """The first-order (Rayleigh) model's 1 - eps^2 on a grid of v and omega_max."""
+    output:
+        f"{RESULTS}/spheres/first_order.nc",
+    log:
+        f"{RESULTS}/logs/spheres_first_order.log",
+    params:
+        first_order=config["spheres"]["first_order"],
+        sigma=config["spheres"]["sigma"],
+    threads: 1
+    resources:
+        mem_mb=2000,
+        runtime=15,
+    script:
+        "../scripts/spheres_first_order.py"
+
+
+rule spheres_summary:
+    """Every point's scalars, the first-order grid, the thesis' numbers against ours."""
+    input:
+        points=sphere_point_files(),
+        first_order=f"{RESULTS}/spheres/first_order.nc",
+    output:
+        f"{RESULTS}/spheres/summary.nc",
+    log:
+        f"{RESULTS}/logs/spheres_summary.log",
+    params:
+        points=[asdict(p) for p in SPHERE_POINTS.values()],
+        sweeps=config["spheres"]["sweeps"],
+    threads: 1
+    resources:
+        mem_mb=2000,
+        runtime=5,
+    script:
+        "../scripts/spheres_summary.py"
+
+
+register_targets([f"{RESULTS}/spheres/summary.nc"])

@@ -39,9 +39,9 @@ from scipy.integrate import solve_ivp
 
 from . import hertz
 from .axisymmetric import legendre_axis
-from .collision import _mode_set
+from .collision import _check_pair, _mode_set, thesis_units
 
-__all__ = ["hertz_pulse", "restitution_coefficient"]
+__all__ = ["hertz_pulse", "restitution_coefficient", "vibrational_energy"]
 
 #: Points of the Gauss–Legendre rule over the contact disc (in r/a).
 _DISC_POINTS = 24
@@ -100,8 +100,63 @@ def _disc_couplings(modes, contact_radius):
     return out
 
 
-def restitution_coefficient(v, omega_max, *, sigma=1 / 3, points=4001, by_mode=False):
-    """ε of a head-on collision of two identical spheres in the first-order model.
+def _sphere_energy(omega_max, sigma, radius, mass, times, force, a):
+    """Energy E_ν each mode of one sphere (radius, mass) keeps from the pulse F(t) on
+    the disc a(t); returns the axisymmetric modes and E_ν."""
+    modes = _mode_set(float(omega_max), None, float(sigma), float(radius)).axisymmetric()
+    # w_ν is smooth in a: tabulated on _RADII radii and interpolated linearly in a²
+    # (∝ δ, the variable in which it is closest to linear)
+    table_a = np.sqrt(np.linspace(0.0, 1.0, _RADII)) * a.max()
+    table = _disc_couplings(modes, table_a)
+    position = np.interp(a * a, table_a * table_a, np.arange(_RADII))
+    low = np.minimum(position.astype(np.int64), _RADII - 2)
+    frac = position - low
+    couplings = table[:, low] * (1 - frac) + table[:, low + 1] * frac
+    q = -force[None, :] * couplings  # Q_ν(t), (modes, times)
+    amplitude = _fourier(q, times, modes.omega)
+    return modes, 0.5 * np.abs(amplitude) ** 2 / mass  # |∫Q e^{iωt} dt|²/(2M)
+
+
+def vibrational_energy(v, omega_max, *, sigma=1 / 3, radii=(1.0, 1.0), masses=None,
+                       points=4001):  # fmt: skip
+    """The energy each sphere's modes keep after the Hertz pulse, over μv²/2.
+
+    Parameters
+    ----------
+    v : float
+        Approach speed in the units (5.4)–(5.6) (c_t = 1).
+    omega_max : float
+        The modes of Ω_ωmax of each sphere symmetric about the line of centres.
+    sigma : float
+        Poisson number (both spheres).
+    radii : pair of float
+        Radii in the units (5.4).
+    masses : pair of float, optional
+        Masses in the units (5.6); default one material, M ∝ R³ (as in
+        :func:`~restitution.spheres.collide`).
+    points : int
+        Time steps of the pulse.
+
+    Returns
+    -------
+    numpy.ndarray
+        (E₁, E₂) / (μv²/2); their sum is 1 − ε².
+    """
+    radii = _check_pair("radii", radii)
+    if masses is None:
+        _, masses, _ = thesis_units(radii, tuple(r**3 for r in radii), (1.0, 1.0))
+    masses = _check_pair("masses", masses)
+    sig = (float(sigma), float(sigma))
+    times, delta, force = hertz_pulse(v, points=points, radii=radii, masses=masses, sigma=sig)
+    a = hertz.contact_radius(delta, radii=radii)
+    kinetic = 0.5 * masses[0] * masses[1] / (masses[0] + masses[1]) * v * v
+    return np.array([float(_sphere_energy(omega_max, sigma, r, m, times, force, a)[1].sum())
+                     for r, m in zip(radii, masses, strict=True)]) / kinetic  # fmt: skip
+
+
+def restitution_coefficient(v, omega_max, *, sigma=1 / 3, points=4001, by_mode=False,
+                            radii=(1.0, 1.0), masses=None):  # fmt: skip
+    """ε of a head-on collision of two quiet spheres in the first-order model.
 
     Parameters
     ----------
@@ -115,33 +170,28 @@ def restitution_coefficient(v, omega_max, *, sigma=1 / 3, points=4001, by_mode=F
         Time steps of the pulse; its Fourier integrals are exact for the piecewise
         linear Q_ν (no condition on ω_ν·τ/points).
     by_mode : bool
-        Also return the energy each mode of one sphere keeps.
+        Also return the energy each mode of sphere 1 keeps.
+    radii, masses : pair of float
+        As for :func:`vibrational_energy`; default two identical unit spheres.
 
     Returns
     -------
     float, or (float, (ω_ν, n_ν, E_ν))
         ε = √(1 − E_vib/(μv²/2)); with ``by_mode`` also each mode's frequency, degree
-        and kept energy (one sphere).
+        and kept energy (sphere 1; energies in the units (5.4)–(5.6)).
     """
-    modes = _mode_set(float(omega_max), None, float(sigma), 1.0).axisymmetric()
-    sig = (float(sigma), float(sigma))
-    times, delta, force = hertz_pulse(v, points=points, sigma=sig)
-    a = hertz.contact_radius(delta)
-    # w_ν is smooth in a: tabulated on _RADII radii and interpolated linearly in a²
-    # (∝ δ, the variable in which it is closest to linear)
-    table_a = np.sqrt(np.linspace(0.0, 1.0, _RADII)) * a.max()
-    table = _disc_couplings(modes, table_a)
-    position = np.interp(a * a, table_a * table_a, np.arange(_RADII))
-    low = np.minimum(position.astype(np.int64), _RADII - 2)
-    frac = position - low
-    couplings = table[:, low] * (1 - frac) + table[:, low + 1] * frac
-    q = -force[None, :] * couplings  # Q_ν(t), (modes, times)
-    amplitude = _fourier(q, times, modes.omega)
-    energy = 0.5 * np.abs(amplitude) ** 2  # M = 1
-    kinetic = 0.25 * v * v  # μ = 1/2
-    loss = 2.0 * float(energy.sum()) / kinetic  # both spheres
+    loss = float(vibrational_energy(v, omega_max, sigma=sigma, radii=radii, masses=masses,
+                                    points=points).sum())  # fmt: skip
     eps = math.sqrt(1.0 - loss) if loss < 1 else math.nan
     if by_mode:
+        radii = _check_pair("radii", radii)
+        if masses is None:
+            _, masses, _ = thesis_units(radii, tuple(r**3 for r in radii), (1.0, 1.0))
+        sig = (float(sigma), float(sigma))
+        times, delta, force = hertz_pulse(v, points=points, radii=radii, masses=masses,
+                                          sigma=sig)  # fmt: skip
+        a = hertz.contact_radius(delta, radii=radii)
+        modes, energy = _sphere_energy(omega_max, sigma, radii[0], masses[0], times, force, a)
         return eps, (modes.omega, modes.n, energy)
     return eps
 

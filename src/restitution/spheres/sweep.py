@@ -164,7 +164,12 @@ def summarise(record, *, times=None):
     reach = float(np.sum(a["radii"]))
     at_contact = reach - record.contact_distance.values
     vib = record.contact_energy.sel(part=["vibration_kinetic", "vibration_potential"])
-    at_potential = vib.sum(("sphere", "part")).values / e0
+    noise = sum(
+        float(_vibration(record[f"initial_q{i}"].values, record[f"initial_p{i}"].values, m,
+                         record[f"omega_{i}"].values).sum())
+        for i, m in enumerate(masses, start=1) if f"initial_q{i}" in record
+    )  # fmt: skip
+    at_potential = (vib.sum(("sphere", "part")).values - noise) / e0
     approach = np.arange(at_contact.size) <= int(np.argmax(at_contact)) if at_contact.size else []
     window = approach & (at_contact > 0.3 * top) & (at_contact < 0.9 * top)
     kept, period = [], []
@@ -223,20 +228,21 @@ def summarise(record, *, times=None):
         coords={"sphere": tl.sphere},
     )  # fmt: skip
     contacts = record[["contact_time", "contact_distance", "contact_velocity"]]
-    return xr.merge([tl, contacts, out], combine_attrs="drop").assign_attrs(
-        {k: v for k, v in a.items() if isinstance(v, (int, float, str, list))}
-    )
+    # "override" keeps each variable's attributes (units, long names)
+    merged = xr.merge([tl, contacts, out], combine_attrs="override")
+    merged.attrs = {k: v for k, v in a.items() if isinstance(v, (int, float, str, list))}
+    return merged
 
 
 _POINT_COORDS = {
-    "model": "model of the spheres",
-    "omega_max": "omega_max of the mode set (5.3)",
-    "n_max": "n_max of the mode set (-1: none)",
-    "v": "approach speed",
-    "b": "impact parameter",
-    "radius_ratio": "R2 / R1",
-    "seed": "seed of the initial noise",
-    "noise": "RMS initial mode coordinate",
+    "model": ("model of the spheres", "1"),
+    "omega_max": ("omega_max of the mode set (5.3)", "1 / time"),
+    "n_max": ("n_max of the mode set (-1: none)", "1"),
+    "v": ("approach speed", "length over time"),
+    "b": ("impact parameter", "length"),
+    "radius_ratio": ("R2 / R1", "1"),
+    "seed": ("seed of the initial noise", "1"),
+    "noise": ("RMS initial mode coordinate", "length"),
 }
 
 
@@ -247,13 +253,15 @@ def combine(summaries, points):
     for summary in summaries:
         keep = [n for n, var in summary.data_vars.items() if set(var.dims) <= {"sphere"}]
         rows.append(summary[keep].reset_coords(drop=True))
-    stacked = xr.concat(rows, dim="point", combine_attrs="drop")
-    coords = {"point": ("point", [p.name for p in points], {"long_name": "sweep point"})}
-    for field, long_name in _POINT_COORDS.items():
+    stacked = xr.concat(rows, dim="point", combine_attrs="override")
+    stacked.attrs = {}
+    coords = {"point": ("point", [p.name for p in points],
+                        {"long_name": "sweep point (Point.name)", "units": "1"})}  # fmt: skip
+    for field, (long_name, units) in _POINT_COORDS.items():
         values = [asdict(p)[field] for p in points]
         if field == "n_max":
             values = [-1 if x is None else x for x in values]
-        coords[field] = ("point", values, {"long_name": long_name})
+        coords[field] = ("point", values, {"long_name": long_name, "units": units})
     return stacked.assign_coords(coords)
 
 

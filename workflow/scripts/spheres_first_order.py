@@ -1,0 +1,36 @@
+"""Rule spheres_first_order: the first-order (Rayleigh) model on a grid (ch. 5.3, App. C)."""
+
+import numpy as np
+import xarray as xr
+
+from restitution.io import write_dataset
+from restitution.spheres import first_order, hertz
+from restitution.workflow_support import setup_script
+
+log = setup_script(snakemake)  # noqa: F821
+cfg = dict(snakemake.params.first_order)  # noqa: F821
+sigma = snakemake.params.sigma  # noqa: F821
+v = np.asarray(cfg["v"], dtype=float)
+omega = np.asarray(cfg["omega_max"], dtype=float)
+loss = np.empty((omega.size, v.size))
+for i, w in enumerate(omega):
+    for j, speed in enumerate(v):
+        loss[i, j] = first_order.vibrational_energy(speed, w, sigma=sigma,
+                                                    points=cfg["points"]).sum()  # fmt: skip
+    log.info("omega_max %g: 1 - eps^2 = %s", w, np.array2string(loss[i], precision=4))
+sig = (sigma, sigma)
+ds = xr.Dataset(
+    {
+        "dissipation": (("omega_max", "v"), loss, {"long_name": "1 - ε² of the first-order "
+                        "model, head-on, identical spheres", "units": "1"}),
+        "hertz_duration": ("v", hertz.contact_duration(v, sigma=sig), {"long_name":
+                           "Hertz contact duration (C.5)", "units": "time"}),
+        "hertz_overlap": ("v", hertz.max_overlap(v, sigma=sig), {"long_name":
+                          "Hertz maximum overlap", "units": "length"}),
+    },
+    coords={"omega_max": ("omega_max", omega, {"long_name": "omega_max of the mode set",
+                                                "units": "1 / time"}),
+            "v": ("v", v, {"long_name": "approach speed", "units": "length over time"})},
+)  # fmt: skip
+write_dataset(ds, snakemake.output[0], config=cfg | {"sigma": sigma}, seed=[],  # noqa: F821
+              workflow_rule="spheres_first_order")  # fmt: skip

@@ -1,0 +1,27 @@
+"""Rule spheres_summary: every sweep point's scalars, the first-order grid and the
+thesis' numbers against ours, in one file (ch. 5.3)."""
+
+import xarray as xr
+
+from restitution.io import read_dataset, write_dataset
+from restitution.spheres.comparison import compare
+from restitution.spheres.sweep import Point, combine
+from restitution.workflow_support import setup_script
+
+log = setup_script(snakemake)  # noqa: F821
+points = [Point(**p) for p in snakemake.params.points]  # noqa: F821
+summaries = [read_dataset(path) for path in snakemake.input.points]  # noqa: F821
+summary = combine(summaries, points)
+claims = compare(summary)
+for name in claims.claim.values:
+    c = claims.sel(claim=name)
+    log.info("%s: thesis %.5g, ours %.5g +- %.2g (%d values)", name, float(c.thesis),
+             float(c.ours), float(c.spread), int(c.n_values))  # fmt: skip
+first = read_dataset(snakemake.input.first_order).rename(  # noqa: F821
+    {"omega_max": "first_order_omega_max", "v": "first_order_v",
+     "dissipation": "first_order_dissipation", "hertz_duration": "hertz_duration_v",
+     "hertz_overlap": "hertz_overlap_v"})  # fmt: skip
+out = xr.merge([summary, claims, first], combine_attrs="override")
+out.attrs = {}
+write_dataset(out, snakemake.output[0], config=dict(snakemake.params.sweeps),  # noqa: F821
+              seed=sorted({p.seed for p in points}), workflow_rule="spheres_summary")  # fmt: skip
