@@ -195,3 +195,65 @@ rule spheres_summary:
 
 
 register_targets([f"{RESULTS}/spheres/summary.nc"])
+
+
+def _first_seed(points):
+    seed = min(p.seed for p in points)
+    return [p for p in points if p.seed == seed]
+
+
+def _nearest_b(points, b):
+    """The first seed's point of the impact sweep with b closest to ``b``."""
+    return [min(_first_seed(points), key=lambda p: abs(p.b - b))]
+
+
+# figure: (its sweep, the points whose time series it draws)
+SWEEP_FIGURES = {
+    "fig_5_7": ("table_5_1", _first_seed),
+    "fig_5_8": ("table_5_1", _first_seed),
+    "fig_5_9": ("table_5_1", _first_seed),
+    "fig_5_11": ("velocity", _first_seed),
+    "fig_5_12": ("velocity", _first_seed),
+    "fig_5_13": ("velocity", _first_seed),
+    "fig_5_14": ("velocity", _first_seed),
+    "fig_5_15": ("impact", lambda points: _nearest_b(points, 1.5)),
+    "fig_5_16": ("impact", _first_seed),
+    "fig_5_17": ("size_ratio", lambda points: _first_seed(points)[:1]),
+    "fig_5_18": ("size_ratio", lambda points: _first_seed(points)[:1]),
+    "bench_spheres_models": ("models", lambda points: []),
+    "spheres_convergence": ("convergence", lambda points: []),
+    "spheres_regime": ("regime", lambda points: []),
+}
+
+
+def sweep_figure_points(figure):
+    sweep, choose = SWEEP_FIGURES[figure]
+    return [f"{RESULTS}/spheres/points/{p.name}.nc" for p in choose(SPHERE_SWEEPS[sweep])]
+
+
+rule spheres_sweep_figure:
+    input:
+        summary=f"{RESULTS}/spheres/summary.nc",
+        points=lambda wc: sweep_figure_points(wc.figure),
+    output:
+        report(
+            f"{RESULTS}/figures/{{figure}}.png",
+            caption="../report/spheres_sweeps.rst",
+            category="Ch. 5",
+            subcategory="{figure}",
+        ),
+        f"{RESULTS}/figures/{{figure}}.pdf",
+    log:
+        f"{RESULTS}/logs/{{figure}}.log",
+    wildcard_constraints:
+        figure="|".join(SWEEP_FIGURES),
+    params:
+        sweep=lambda wc: [p.name for p in SPHERE_SWEEPS[SWEEP_FIGURES[wc.figure][0]]],
+    threads: 1
+    script:
+        "../scripts/fig_spheres_sweeps.py"
+
+
+register_targets(
+    [f"{RESULTS}/figures/{f}.{ext}" for f in SWEEP_FIGURES for ext in ("png", "pdf")]
+)

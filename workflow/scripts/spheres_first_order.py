@@ -1,5 +1,7 @@
 """Rule spheres_first_order: the first-order (Rayleigh) model on a grid (ch. 5.3, App. C)."""
 
+import time
+
 import numpy as np
 import xarray as xr
 
@@ -13,16 +15,21 @@ sigma = snakemake.params.sigma  # noqa: F821
 v = np.asarray(cfg["v"], dtype=float)
 omega = np.asarray(cfg["omega_max"], dtype=float)
 loss = np.empty((omega.size, v.size))
+wall = np.empty((omega.size, v.size))
 for i, w in enumerate(omega):
     for j, speed in enumerate(v):
+        start = time.perf_counter()
         loss[i, j] = first_order.vibrational_energy(speed, w, sigma=sigma,
                                                     points=cfg["points"]).sum()  # fmt: skip
+        wall[i, j] = time.perf_counter() - start
     log.info("omega_max %g: 1 - eps^2 = %s", w, np.array2string(loss[i], precision=4))
 sig = (sigma, sigma)
 ds = xr.Dataset(
     {
         "dissipation": (("omega_max", "v"), loss, {"long_name": "1 - ε² of the first-order "
                         "model, head-on, identical spheres", "units": "1"}),
+        "wall_time_s": (("omega_max", "v"), wall, {"long_name": "wall time of one point "
+                        "(the first includes compiling)", "units": "s"}),
         "hertz_duration": ("v", hertz.contact_duration(v, sigma=sig), {"long_name":
                            "Hertz contact duration (C.5)", "units": "time"}),
         "hertz_overlap": ("v", hertz.max_overlap(v, sigma=sig), {"long_name":

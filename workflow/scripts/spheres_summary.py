@@ -19,7 +19,8 @@ for name in claims.claim.values:
              float(c.ours), float(c.spread), int(c.n_values))  # fmt: skip
 first = read_dataset(snakemake.input.first_order).rename(  # noqa: F821
     {"omega_max": "first_order_omega_max", "v": "first_order_v",
-     "dissipation": "first_order_dissipation", "hertz_duration": "hertz_duration_v",
+     "dissipation": "first_order_dissipation", "wall_time_s": "first_order_wall_time_s",
+     "hertz_duration": "hertz_duration_v",
      "hertz_overlap": "hertz_overlap_v"})  # fmt: skip
 out = xr.merge([summary, claims, first], combine_attrs="override")
 out.attrs = {}

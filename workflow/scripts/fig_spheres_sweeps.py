@@ -1,0 +1,346 @@
+"""Figures of ch. 5.3: the sweeps in v, b and R2/R1, the models' cost against their
+accuracy, the convergence to Hertz and the harmonic and Hertzian regimes."""
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+from restitution.io import finish_axes, read_dataset, save_figure  # noqa: E402
+from restitution.spheres import hertz  # noqa: E402
+
+FIGURE = snakemake.wildcards.figure  # noqa: F821
+SUMMARY = read_dataset(snakemake.input.summary)  # noqa: F821
+POINTS = [read_dataset(p) for p in snakemake.input.points]  # noqa: F821
+#: The summary's rows of the figure's sweep (every seed).
+SWEEP = SUMMARY.sel(point=list(snakemake.params.sweep))  # noqa: F821
+
+
+def kinetic(ds):
+    """μv²/2 of the approach: the unit of every energy of the sweeps."""
+    m = np.asarray(ds.attrs["masses"], dtype=float)
+    return 0.5 * m.prod() / m.sum() * ds.attrs["v"] ** 2
+
+
+def hertz_keys(ds):
+    return dict(radii=tuple(ds.attrs["radii"]), masses=tuple(ds.attrs["masses"]),
+                c_t=tuple(ds.attrs["c_t"]), sigma=tuple(ds.attrs["sigma"]))  # fmt: skip
+
+
+def approach(ds):
+    """Time indices up to the closest approach where the spheres overlap."""
+    overlap = ds.overlap.values
+    top = int(np.argmax(overlap))
+    return np.flatnonzero((np.arange(overlap.size) <= top) & (overlap > 0))
+
+
+def gains(ds):
+    """Vibrational kinetic and potential energy (both spheres) gained, over μv²/2."""
+    vib = ds.energy.sel(part=["vibration_kinetic", "vibration_potential"]).sum("sphere")
+    vib = (vib - vib.isel(time=0)) / kinetic(ds)
+    return vib.sel(part="vibration_kinetic").values, vib.sel(part="vibration_potential").values
+
+
+def label(ds):
+    a = ds.attrs
+    n_max = "" if a["n_max"] < 0 else f",{a['n_max']}"
+    return rf"$\Omega_{{{a['omega_max']:g}{n_max}}}$"
+
+
+def over_seeds(points, variable, x):
+    """Mean and standard deviation over the seeds of ``variable`` at each value of ``x``."""
+    xs = np.unique(points[x].values)
+    mean, std = [], []
+    for value in xs:
+        vals = points[variable].values[points[x].values == value]
+        mean.append(vals.mean())
+        std.append(vals.std(ddof=1) if vals.size > 1 else 0.0)
+    return xs, np.array(mean), np.array(std)
+
+
+def pick(**coords):
+    """Summary rows at ``coords`` (head-on, equal spheres, no n_max by default)."""
+    mask = np.ones(SUMMARY.sizes["point"], dtype=bool)
+    for key, want in {"b": 0.0, "radius_ratio": 1.0, "n_max": -1, **coords}.items():
+        if want is not None:
+            mask &= SUMMARY[key].values == want
+    return SUMMARY.isel(point=np.flatnonzero(mask))
+
+
+def fig_5_7(fig):
+    ax = fig.subplots()
+    for i, ds in enumerate(POINTS):
+        k = approach(ds)
+        ax.plot(ds.overlap.values[k], ds.potential.values[k] / kinetic(ds), f"C{i}-", lw=1.0,
+                label=f"{label(ds)} ({ds.attrs['n_modes'][0]} modes)")  # fmt: skip
+    ds = POINTS[0]
+    delta = np.linspace(0, hertz.max_overlap(ds.attrs["v"], **hertz_keys(ds)), 200)
+    ax.plot(delta, hertz.potential_energy(delta, **hertz_keys(ds)) / kinetic(ds), "k--",
+            lw=1.0, label="Hertz (C.4)")  # fmt: skip
+    finish_axes(
+        ax,
+        "overlap δ",
+        r"$(E_{tot} - E_{kin}) / (\mu v^2/2)$",
+        f"Fig. 5.7: 'potential' energy on the approach, head-on, v = {ds.attrs['v']:g}",
+    )
+
+
+def fig_5_8(fig):
+    ax1, ax2 = fig.subplots(1, 2)
+    for i, ds in enumerate(POINTS):
+        k = approach(ds)
+        x, y = ds.overlap.values[k], ds.potential.values[k] / kinetic(ds)
+        keep = y > 0
+        ax1.loglog(x[keep], y[keep], f"C{i}-", lw=1.0, label=label(ds))
+        if i == len(POINTS) - 1:
+            ax2.loglog(x[keep], y[keep], f"C{i}-", lw=1.0, label=label(ds))
+            x0, y0 = x[keep][-1], y[keep][-1]
+            grid = np.geomspace(x0 / 10, x0, 20)
+            for slope, style in ((2.0, "k:"), (2.5, "k--")):
+                ax2.loglog(grid, y0 * (grid / x0) ** slope, style, lw=0.8, label=f"slope {slope:g}")
+            rows = SWEEP.isel(point=np.flatnonzero(SWEEP.omega_max.values
+                                                   == ds.attrs["omega_max"]))  # fmt: skip
+            a = float(rows.potential_exponent.mean())
+            ax2.set_title(f"(b) {label(ds)}: fitted exponent {a:.2f} (30-90 % of δ_max)",
+                          fontsize=9)  # fmt: skip
+    ds = POINTS[0]
+    delta = np.geomspace(1e-4, hertz.max_overlap(ds.attrs["v"], **hertz_keys(ds)), 100)
+    ax1.loglog(delta, hertz.potential_energy(delta, **hertz_keys(ds)) / kinetic(ds), "k--",
+               lw=0.8, label="Hertz")  # fmt: skip
+    finish_axes(ax1, "δ", r"$(E_{tot} - E_{kin}) / (\mu v^2/2)$",
+                "(a) Fig. 5.8: log-log, head-on, v = 0.02", fontsize=9)  # fmt: skip
+    ax2.set_xlabel("δ")
+    ax2.legend(fontsize=8, frameon=False)
+
+
+def fig_5_9(fig):
+    ds = POINTS[-1]
+    k = approach(ds)
+    kin, pot = gains(ds)
+    ax = fig.subplots()
+    ax.plot(ds.overlap.values[k], kin[k], "C3-", lw=0.8, label="vibrational kinetic")
+    ax.plot(ds.overlap.values[k], pot[k], "C0-", lw=1.0, label="vibrational potential")
+    ax.axhline(0, color="k", lw=0.5)
+    finish_axes(
+        ax,
+        "overlap δ",
+        "energy gained / (μv²/2)",
+        f"Fig. 5.9: {label(ds)}, v = {ds.attrs['v']:g}: kinetic gain ≈ 0 (quasistatic)",
+    )
+
+
+def fig_5_11(fig):
+    axes = fig.subplots(2, 2).ravel()
+    for ax, ds in zip(axes, POINTS[-4:], strict=False):
+        k = approach(ds)
+        kin, pot = gains(ds)
+        ax.plot(ds.overlap.values[k], kin[k], "C3-", lw=0.8, label="kinetic")
+        ax.plot(ds.overlap.values[k], pot[k], "C0-", lw=1.0, label="potential")
+        finish_axes(ax, "δ", "vibrational energy / (μv²/2)",
+                    f"v = {ds.attrs['v']:g}, {label(ds)}", fontsize=9)  # fmt: skip
+    fig.suptitle("Fig. 5.11: vibrational energy on the approach", fontsize=10)
+
+
+def fig_5_12(fig):
+    ds = POINTS[-1]
+    overlap = ds.overlap.values
+    top = int(np.argmax(overlap))
+    kin, pot = gains(ds)
+    total = kin + pot
+    ax = fig.subplots()
+    inside = overlap > 0
+    idx = np.arange(overlap.size)
+    for part, style, name in ((idx <= top, "C0-", "approach"), (idx > top, "C3--", "recession")):
+        k = np.flatnonzero(part & inside)
+        ax.plot(overlap[k], total[k], style, lw=1.0, label=name)
+    finish_axes(
+        ax,
+        "overlap δ",
+        "vibrational energy gained / (μv²/2)",
+        f"Fig. 5.12: v = {ds.attrs['v']:g}, {label(ds)}: approach and recession differ",
+    )
+
+
+def fig_5_13(fig):
+    v, tau, err = over_seeds(SWEEP, "contact_duration", "v")
+    ax = fig.subplots()
+    ax.errorbar(v, tau, yerr=err, fmt="C0o", ms=4, capsize=2, label="simulation (mean ± sd)")
+    fit = v >= 0.04
+    if fit.sum() >= 2:
+        coef, cov = np.polyfit(np.log(v[fit]), np.log(tau[fit]), 1, cov=fit.sum() > 2)
+        slope_err = np.sqrt(cov[0, 0]) if fit.sum() > 2 else np.nan
+        grid = np.geomspace(v.min(), v.max(), 50)
+        ax.loglog(grid, np.exp(coef[1]) * grid ** coef[0], "C0-", lw=0.8,
+                  label=f"fit v ≥ 0.04: exponent {coef[0]:.3f} ± {slope_err:.3f}")  # fmt: skip
+    grid = np.geomspace(v.min(), v.max(), 50)
+    ax.loglog(grid, hertz.contact_duration(grid), "k--", lw=0.8, label="Hertz (C.5): −1/5")
+    finish_axes(
+        ax, "v", "contact duration", f"Fig. 5.13: duration against v, head-on, {label(POINTS[0])}"
+    )
+
+
+def fig_5_14(fig):
+    ax = fig.subplots()
+    w_full = float(SWEEP.omega_max.values[0])
+    v, eps, err = over_seeds(SWEEP, "epsilon", "v")
+    ax.errorbar(v, eps, yerr=err, fmt="C0o-", ms=4, capsize=2,
+                label=f"full, Ω{w_full:g} (mean ± sd over seeds)")  # fmt: skip
+    axi = pick(model="axisymmetric", seed=None, noise=None)
+    if axi.sizes["point"]:
+        top = float(axi.omega_max.max())
+        axi = axi.isel(point=np.flatnonzero(axi.omega_max.values == top))
+        order = np.argsort(axi.v.values)
+        ax.plot(axi.v.values[order], axi.epsilon.values[order], "C2s--", ms=4,
+                label=f"axisymmetric, Ω{top:g}")  # fmt: skip
+    first = SUMMARY.first_order_dissipation
+    w_first = float(first.first_order_omega_max.max())
+    eps_first = np.sqrt(1 - first.sel(first_order_omega_max=w_first).values)
+    ax.plot(SUMMARY.first_order_v.values, eps_first, "k-", lw=0.8,
+            label=f"first-order (Rayleigh), Ω{w_first:g}")  # fmt: skip
+    ax.plot([0.02, 0.1], [0.9925, 0.9848], "C3*", ms=9, label="thesis (Ω₂₀ at 0.02, Ω₁₅ at 0.1)")
+    ax.set_xscale("log")
+    finish_axes(ax, "v", "ε", "Fig. 5.14: coefficient of restitution against v, head-on")
+
+
+def fig_5_15(fig):
+    ds = POINTS[0]
+    rot = ds.energy.sel(part="rotation").sum("sphere") / kinetic(ds)
+    ax = fig.subplots()
+    ax.plot(ds.time, rot, "C0-", lw=1.0)
+    finish_axes(ax, "t", "rotational energy / (μv²/2)",
+                f"Fig. 5.15: b = {ds.attrs['b']:g}, v = {ds.attrs['v']:g}, {label(ds)}: "
+                f"{float(ds.rotation_kept):.2g} left of a peak {float(ds.rotation_peak):.2g}",
+                legend=False)  # fmt: skip
+
+
+def fig_5_16(fig):
+    ds = POINTS[0]
+    points = SWEEP
+    ax = fig.subplots()
+    for variable, style, name in (
+        ("epsilon", "C0o-", "ε (normal restitution)"),
+        ("energy_ratio", "C3s--", "translational energy after / before"),
+    ):
+        b, mean, err = over_seeds(points, variable, "b")
+        ax.errorbar(b, mean, yerr=err, fmt=style, ms=4, capsize=2, label=name)
+    beta = points.beta.values[points.b.values > 0]
+    finish_axes(ax, "impact parameter b", "ratio",
+                f"Fig. 5.16: v = {ds.attrs['v']:g}, {label(ds)}; β = {beta.mean():.4f} "
+                f"± {beta.std():.1g} over b > 0")  # fmt: skip
+
+
+def _unequal(fig, against_overlap):
+    ds = POINTS[0]
+    e = ds.energy.sel(part=["vibration_kinetic", "vibration_potential"])
+    e = (e - e.isel(time=0)) / kinetic(ds)
+    ax = fig.subplots()
+    x = ds.overlap.values if against_overlap else ds.time.values
+    k = np.flatnonzero(ds.overlap.values > 0) if against_overlap else slice(None)
+    radii = ds.attrs["radii"]
+    for sphere, colour in ((1, "C0"), (2, "C3")):
+        for part, style in (("vibration_kinetic", "--"), ("vibration_potential", "-")):
+            ax.plot(x[k], e.sel(sphere=sphere, part=part).values[k], colour + style, lw=0.9,
+                    label=f"sphere {sphere} (R = {radii[sphere - 1]:g}), "
+                          f"{part.split('_')[1]}")  # fmt: skip
+    period = float(ds.dominant_period.sel(sphere=2))
+    title = ("Fig. 5.18: against the overlap" if against_overlap else
+             f"Fig. 5.17: against time; sphere 2 rings with period {period:.3f}")  # fmt: skip
+    finish_axes(ax, "overlap δ" if against_overlap else "t", "vibrational energy / (μv²/2)",
+                f"{title} (R₂/R₁ = {radii[1] / radii[0]:g}, {label(ds)}, v = {ds.attrs['v']:g}, "
+                f"ε = {float(ds.epsilon):.4f})", fontsize=9)  # fmt: skip
+
+
+def fig_5_17(fig):
+    _unequal(fig, against_overlap=False)
+
+
+def fig_5_18(fig):
+    _unequal(fig, against_overlap=True)
+
+
+def _reference_epsilon(v):
+    """The converged ε: the axisymmetric model at the largest ω_max run at v."""
+    axi = pick(model="axisymmetric", v=v, seed=None, noise=None)
+    if not axi.sizes["point"]:
+        return np.nan, np.nan
+    k = int(np.argmax(axi.omega_max.values))
+    return float(axi.epsilon.values[k]), float(axi.omega_max.values[k])
+
+
+def bench_spheres_models(fig):
+    axes = fig.subplots(1, 2)
+    speeds = sorted(set(SWEEP.v.values))
+    for ax, target in zip(axes, ("duration", "epsilon"), strict=True):
+        for j, v in enumerate(speeds):
+            ref, w_ref = _reference_epsilon(v)
+            tau_h = float(hertz.contact_duration(v))
+            for model, marker in (("full", "o"), ("axisymmetric", "s")):
+                rows = SWEEP.isel(point=np.flatnonzero((SWEEP.model.values == model)
+                                                       & (SWEEP.v.values == v)))  # fmt: skip
+                if not rows.sizes["point"]:
+                    continue
+                err = (abs(rows.contact_duration.values / tau_h - 1) if target == "duration"
+                       else abs(rows.epsilon.values - ref))  # fmt: skip
+                ax.loglog(rows.wall_time_s.values, err + 1e-7, f"C{j}{marker}", ms=5,
+                          mfc="none" if model == "axisymmetric" else None,
+                          label=f"{model}, v = {v:g}")  # fmt: skip
+            first = SUMMARY.first_order_dissipation.sel(first_order_v=v, method="nearest")
+            wall = SUMMARY.first_order_wall_time_s.sel(first_order_v=v, method="nearest")
+            if target == "epsilon":
+                ax.loglog(wall.values, abs(np.sqrt(1 - first.values) - ref) + 1e-7, f"C{j}^",
+                          ms=6, label=f"first-order, v = {v:g}")  # fmt: skip
+        what = ("|τ/τ_Hertz − 1|" if target == "duration" else
+                "|ε − ε(axisymmetric, largest ω_max)|")  # fmt: skip
+        finish_axes(ax, "wall time per collision (s)", what,
+                    "duration against Hertz" if target == "duration" else
+                    "ε against the converged value", fontsize=9)  # fmt: skip
+    fig.suptitle("Cost against accuracy of the three sphere models (each point one ω_max)",
+                 fontsize=10)  # fmt: skip
+
+
+def spheres_convergence(fig):
+    ax1, ax2 = fig.subplots(1, 2)
+    for j, v in enumerate(sorted(set(SWEEP.v.values))):
+        tau_h = float(hertz.contact_duration(v))
+        a_h = float(hertz.contact_radius(hertz.max_overlap(v)))
+        for model, marker in (("axisymmetric", "s-"), ("full", "o")):
+            rows = pick(model=model, v=v, seed=None, noise=None)
+            if not rows.sizes["point"]:
+                continue
+            w, dev, err = over_seeds(rows.assign(dev=1 - rows.contact_duration / tau_h),
+                                     "dev", "omega_max")  # fmt: skip
+            w2, peak, _ = over_seeds(rows, "peak_potential", "omega_max")
+            kw = dict(ms=4, mfc="none" if model == "full" else None)
+            ax1.loglog(w, dev, f"C{j}{marker}", label=f"{model}, v = {v:g}", **kw)
+            ax2.semilogx(w * a_h, dev, f"C{j}{marker}", label=f"{model}, v = {v:g}", **kw)
+    finish_axes(ax1, "ω_max", "1 − τ/τ_Hertz", "contact duration against ω_max", fontsize=9)
+    finish_axes(
+        ax2,
+        "ω_max · a_Hertz / c_t",
+        "1 − τ/τ_Hertz",
+        "the same against ω_max times the Hertz contact radius",
+        fontsize=9,
+    )
+    fig.suptitle("Convergence to Hertz with the number of modes", fontsize=10)
+
+
+def spheres_regime(fig):
+    rows = SWEEP
+    ax = fig.subplots()
+    sc = ax.scatter(rows.v.values, rows.omega_max.values, c=rows.potential_exponent.values,
+                    cmap="coolwarm", vmin=1.5, vmax=3.0, s=80)  # fmt: skip
+    for x, y, a in zip(rows.v.values, rows.omega_max.values, rows.potential_exponent.values,
+                       strict=True):  # fmt: skip
+        ax.annotate(f"{a:.2f}", (x, y), textcoords="offset points", xytext=(6, 4), fontsize=7)
+    ax.set_xscale("log")
+    fig.colorbar(sc, ax=ax, label="exponent a of E_tot − E_kin ∝ δ^a (2 harmonic, 5/2 Hertz)")
+    finish_axes(ax, "v", "ω_max", "Harmonic and Hertzian regimes (axisymmetric model)",
+                legend=False)  # fmt: skip
+
+
+wide = FIGURE in ("fig_5_8", "fig_5_11", "bench_spheres_models", "spheres_convergence")
+fig = plt.figure(figsize=(10 if wide else 7, 6 if FIGURE == "fig_5_11" else 4.5),
+                 layout="constrained")  # fmt: skip
+globals()[FIGURE](fig)
+save_figure(fig, snakemake.output[0])  # noqa: F821
