@@ -513,11 +513,14 @@ def collide(omega_max, v, *, b=0.0, radii=(1.0, 1.0), n_max=None, sigma=1 / 3,
     t, steps, overshoots, stalls, rollbacks = 0.0, 0, 0, 0, 0
     history = [0.0]  # the times the search stepped to since the last δ-collision
     minima = np.zeros((1, 4))
+    # where contacts were found missed: every search also starts there until a
+    # δ-collision lands there, so that the replay after a rollback tracks the basin
+    watch = np.empty((0, 2))
     while steps < max_steps:
         steps += 1
         if progress is not None and steps % 500 == 0:
             progress(steps, t, len(rows), float(minima[0, 0]))
-        minima, world, c1, c2 = pair.search(t, minima[:, 1:3])
+        minima, world, c1, c2 = pair.search(t, np.concatenate([minima[:, 1:3], watch]))
         if minima[0, 0] < -tolerance:  # landed in an overlap: back to the first zero
             overshoots += 1
             t_over = t
@@ -528,6 +531,7 @@ def collide(omega_max, v, *, b=0.0, radii=(1.0, 1.0), n_max=None, sigma=1 / 3,
                     raise RuntimeError(f"more than {_MAX_ROLLBACKS} contacts found missed "
                                        f"(the last at t = {t:.12g})")  # fmt: skip
                 rows.pop()
+                watch = np.concatenate([minima[:1, 1:3], watch])[:_WATCHED]
                 t = _restore(spheres, rows[-1] if rows else None, initial)
                 history, stalls = [t], 0
                 continue  # on from there, with the missed basin among the starts
@@ -543,6 +547,8 @@ def collide(omega_max, v, *, b=0.0, radii=(1.0, 1.0), n_max=None, sigma=1 / 3,
         if g <= tolerance and rate < 0:
             rows.append(pair.delta_collision(t, xi, world, mu))
             history, stalls = [t], 0
+            if len(watch):
+                watch = watch[np.hypot(*(watch - xi).T) > _WATCH_RADIUS]
             continue
         # the end: receding, and farther apart than the modes can reach
         sep = c2 - c1
@@ -593,6 +599,10 @@ _AXIS_POINTS = 200
 _KEEP_MINIMA = 6
 #: δ-collisions undone because a contact before them was found missed, per collision.
 _MAX_ROLLBACKS = 100
+#: Missed basins every search also descends from, and how near (in ξ) a δ-collision
+#: must land to one for it to be dropped.
+_WATCHED = 8
+_WATCH_RADIUS = 0.02
 #: Overshoots in a row whose recovery finds no touching and returns to the start of the
 #: step before the collision is given up.
 _MAX_STALLS = 5
