@@ -523,7 +523,7 @@ def collide(omega_max, v, *, b=0.0, radii=(1.0, 1.0), n_max=None, sigma=1 / 3,
         minima, world, c1, c2 = pair.search(t, np.concatenate([minima[:, 1:3], watch]))
         if minima[0, 0] < -tolerance:  # landed in an overlap: back to the first zero
             overshoots += 1
-            t_over = t
+            t_over, g_over = t, float(minima[0, 0])
             t, minima, world, missed = _back_to_contact(pair, history, t, minima, tolerance)
             if missed:  # it overlapped at the last δ-collision already: undo that one
                 rollbacks += 1
@@ -540,7 +540,7 @@ def collide(omega_max, v, *, b=0.0, radii=(1.0, 1.0), n_max=None, sigma=1 / 3,
             if stalls > _MAX_STALLS:
                 raise RuntimeError(
                     f"the contact search stalls at t = {t:.12g}: G stays >= 0 up to this "
-                    f"time and jumps to {float(minima[0, 0]):.3g} < 0 by t = {t_over:.12g} "
+                    f"time and jumps to {g_over:.3g} < 0 by t = {t_over:.12g} "
                     "without touching in between (an overlap the search did not track)"
                 )
         g, xi, rate = minima[0, 0], minima[0, 1:3], minima[0, 3]
