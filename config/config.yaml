@@ -110,6 +110,7 @@ spheres:
     harmonic:      {v: 0.01, omega_max: 25.0, n_max: 10, noise: 1.0e-7, seed: 1}    # Figs. 5.3-5.5
     harmonic_slow: {v: 0.001, omega_max: 25.0, n_max: 10, noise: 1.0e-7, seed: 1}   # Fig. 5.5
     closest:       {v: 0.01, omega_max: 20.0, n_max: null, noise: 1.0e-7, seed: 1}  # Fig. 5.6
+    contact_face:  {v: 0.1, omega_max: 15.0, n_max: null, noise: 1.0e-6, seed: 1}  # Fig. 5.10
   fig_5_6: {exaggeration: 20.0}   # radial displacement drawn this many times larger
   fixed_step:   # the thesis' fixed-step search against its step, paired with the bounded one
     omega_max: 15.0

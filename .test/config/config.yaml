@@ -66,6 +66,7 @@ spheres:
     harmonic:      {v: 0.01, omega_max: 8.0, n_max: 4, noise: 1.0e-7, seed: 1}
     harmonic_slow: {v: 0.001, omega_max: 8.0, n_max: 4, noise: 1.0e-7, seed: 1}
     closest:       {v: 0.01, omega_max: 8.0, n_max: null, noise: 1.0e-7, seed: 1}
+    contact_face:  {v: 0.1, omega_max: 6.0, n_max: null, noise: 1.0e-6, seed: 1}
   fig_5_6: {exaggeration: 20.0}
   fixed_step: {omega_max: 6.0, v: 0.02, steps: [0.1, 1.0], seeds: [1], initial_excitation: 1.0e-6}
   sweeps:

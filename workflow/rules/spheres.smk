@@ -78,6 +78,7 @@ SPHERES_FIGURE_INPUT = {
     "fig_5_4": [scene_file("harmonic")],
     "fig_5_5": [scene_file("harmonic"), scene_file("harmonic_slow")],
     "fig_5_6": [scene_file("closest")],
+    "fig_5_10": [scene_file("contact_face")],
     "bench_spheres_fixed_step": [f"{RESULTS}/benchmarks/spheres_fixed_step.nc"],
 }
 

@@ -374,8 +374,8 @@ properties:
         description: >
           Head-on collisions of identical unit spheres (restitution.spheres.collide), one
           job each; the figures use the scenes harmonic (Figs. 5.3-5.5), harmonic_slow
-          (Fig. 5.5) and closest (Fig. 5.6).
-        required: [harmonic, harmonic_slow, closest]
+          (Fig. 5.5), closest (Fig. 5.6) and contact_face (Fig. 5.10).
+        required: [harmonic, harmonic_slow, closest, contact_face]
         additionalProperties: {$ref: "#/$defs/sphere_collision"}
       fig_5_6:
         type: object

@@ -78,7 +78,7 @@ def fig_5_5(fig):
                 r"Hertz: $\propto v^{-1/5}$")  # fmt: skip
 
 
-def fig_5_6(fig):
+def fig_5_6(fig, number="5.6"):
     record = RECORDS[0]
     exaggeration = snakemake.params.fig_5_6["exaggeration"]  # noqa: F821
     t_c = closest_approach(record)
@@ -99,7 +99,11 @@ def fig_5_6(fig):
     finish_axes(ax2, "angle from the line of centres (degrees)", "radial displacement",
                 f"t = {t_c:.4f} (closest approach), {mode_set_name(record)}, "
                 f"v = {record.attrs['v']:g}", legend=False, fontsize=9)  # fmt: skip
-    fig.suptitle("Fig. 5.6: deformation at the closest approach", fontsize=10)
+    fig.suptitle(f"Fig. {number}: deformation at the closest approach", fontsize=10)
+
+
+def fig_5_10(fig):
+    fig_5_6(fig, number="5.10")
 
 
 def bench_spheres_fixed_step(fig):
@@ -131,7 +135,7 @@ def bench_spheres_fixed_step(fig):
     fig.suptitle("The thesis' fixed-step contact search against its step", fontsize=10)
 
 
-wide = FIGURE in ("fig_5_6", "bench_spheres_fixed_step")
+wide = FIGURE in ("fig_5_6", "fig_5_10", "bench_spheres_fixed_step")
 fig = plt.figure(figsize=(10 if wide else 7, 4.5), layout="constrained")
 globals()[FIGURE](fig)
 save_figure(fig, snakemake.output[0])  # noqa: F821

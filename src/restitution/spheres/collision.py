@@ -211,10 +211,11 @@ class _Pair:
     def __init__(self, first, second):
         self.spheres = (first, second)
         self.inverse_curvature = first.radius * second.radius / (first.radius + second.radius)
-        # a quarter of the shortest wavelength on either surface, 2πR/(n_max + 1/2):
-        # the basins of the gap are no narrower, and the grid is this fine
+        # half the shortest wavelength on either surface, 2πR/(n_max + 1/2): about the
+        # width of the narrowest basin of the gap, so the grid finds nearly all of them
+        # (a basin it misses is caught at the next overshoot and rolled back)
         self.spacing = min(
-            (0.5 * math.pi * s.radius / (s.modes.n_max + 0.5) for s in (first, second)
+            (math.pi * s.radius / (s.modes.n_max + 0.5) for s in (first, second)
              if len(s.modes)), default=0.0)  # fmt: skip
         self.evaluations = 0
 
