@@ -135,3 +135,4 @@ spheres:
     v: [0.005, 0.01, 0.02, 0.04, 0.08, 0.1, 0.16, 0.2]
     omega_max: [15, 20, 25, 40, 60, 100]
     points: 4001
+    stiffness: [1.0, 1.1, 1.2, 1.35, 1.5, 1.75, 2.0]   # factors on Hertz' force (pulse shorter by k^-2/5)

@@ -419,8 +419,13 @@ properties:
         type: object
         description: The first-order (Rayleigh) model on a grid of v and omega_max (one job).
         additionalProperties: false
-        required: [v, omega_max, points]
+        required: [v, omega_max, points, stiffness]
         properties:
+          stiffness:
+            type: array
+            minItems: 1
+            items: {type: number, exclusiveMinimum: 0}
+            description: "Factors k on Hertz' force for the first-order loss of a shorter pulse (1: Hertz)."
           v:
             type: array
             minItems: 2

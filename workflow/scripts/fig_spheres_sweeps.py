@@ -300,28 +300,35 @@ def bench_spheres_models(fig):
 
 
 def spheres_convergence(fig):
-    ax1, ax2 = fig.subplots(1, 2)
+    ax1, ax2, ax3 = fig.subplots(1, 3)
     for j, v in enumerate(sorted(set(SWEEP.v.values))):
         tau_h = float(hertz.contact_duration(v))
-        a_h = float(hertz.contact_radius(hertz.max_overlap(v)))
-        for model, marker in (("axisymmetric", "s-"), ("full", "o")):
+        delta_h = float(hertz.max_overlap(v))
+        a_h = float(hertz.contact_radius(delta_h))
+        for model, marker in (("axisymmetric", "s"), ("full", "o")):
             rows = pick(model=model, v=v, seed=None, noise=None)
             if not rows.sizes["point"]:
                 continue
-            w, dev, err = over_seeds(rows.assign(dev=1 - rows.contact_duration / tau_h),
-                                     "dev", "omega_max")  # fmt: skip
-            w2, peak, _ = over_seeds(rows, "peak_potential", "omega_max")
+            rows = rows.assign(dev=1 - rows.contact_duration / tau_h,
+                               dev_delta=1 - rows.max_overlap / delta_h)  # fmt: skip
+            w, dev, _ = over_seeds(rows, "dev", "omega_max")
+            _, dev_delta, _ = over_seeds(rows, "dev_delta", "omega_max")
             kw = dict(ms=4, mfc="none" if model == "full" else None)
-            ax1.loglog(w, dev, f"C{j}{marker}", label=f"{model}, v = {v:g}", **kw)
-            ax2.semilogx(w * a_h, dev, f"C{j}{marker}", label=f"{model}, v = {v:g}", **kw)
-    finish_axes(ax1, "ω_max", "1 − τ/τ_Hertz", "contact duration against ω_max", fontsize=9)
-    finish_axes(
-        ax2,
-        "ω_max · a_Hertz / c_t",
-        "1 − τ/τ_Hertz",
-        "the same against ω_max times the Hertz contact radius",
-        fontsize=9,
-    )
+            name = f"{model}, v = {v:g}"
+            ax1.loglog(w, dev, f"C{j}{marker}-", label=f"{name}: τ", **kw)
+            ax1.loglog(w, dev_delta, f"C{j}{marker}:", label=f"{name}: δ_max", **kw)
+            ax2.semilogx(w * a_h, dev, f"C{j}{marker}-", label=name, **kw)
+            ax3.semilogy(rows.contact_duration.values / tau_h, rows.dissipation.values,
+                         f"C{j}{marker}", label=name, **kw)  # fmt: skip
+        first = SUMMARY.sel(first_order_v=v, method="nearest")
+        ax3.semilogy(first.first_order_stiffened_duration.values / tau_h,
+                     first.first_order_stiffened_dissipation.values, f"C{j}:", lw=1.0,
+                     label=f"first-order, k × Hertz' force, v = {v:g}")  # fmt: skip
+    finish_axes(ax1, "ω_max", "1 − τ/τ_Hertz (solid), 1 − δ_max/δ_Hertz (dotted)",
+                "duration and largest overlap against ω_max", fontsize=9)  # fmt: skip
+    finish_axes(ax2, "ω_max · a_Hertz / c_t", "1 − τ/τ_Hertz",
+                "against ω_max times the Hertz contact radius", fontsize=9)  # fmt: skip
+    finish_axes(ax3, "τ / τ_Hertz", "1 − ε²", "loss against duration", fontsize=9)
     fig.suptitle("Convergence to Hertz with the number of modes", fontsize=10)
 
 
@@ -340,7 +347,8 @@ def spheres_regime(fig):
 
 
 wide = FIGURE in ("fig_5_8", "fig_5_11", "bench_spheres_models", "spheres_convergence")
-fig = plt.figure(figsize=(10 if wide else 7, 6 if FIGURE == "fig_5_11" else 4.5),
+fig = plt.figure(figsize=(14 if FIGURE == "spheres_convergence" else 10 if wide else 7,
+                          6 if FIGURE == "fig_5_11" else 4.5),
                  layout="constrained")  # fmt: skip
 globals()[FIGURE](fig)
 save_figure(fig, snakemake.output[0])  # noqa: F821

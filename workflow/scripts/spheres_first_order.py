@@ -23,21 +23,36 @@ for i, w in enumerate(omega):
                                                     points=cfg["points"]).sum()  # fmt: skip
         wall[i, j] = time.perf_counter() - start
     log.info("omega_max %g: 1 - eps^2 = %s", w, np.array2string(loss[i], precision=4))
+# the loss of a pulse stiffer (shorter) than Hertz', at the largest omega_max: the
+# delta-collision models' contacts are stiffer than Hertz' at finite omega_max
+stiffness = np.asarray(cfg["stiffness"], dtype=float)
+stiff = np.array([[first_order.vibrational_energy(speed, omega[-1], sigma=sigma,
+                                                  points=cfg["points"],
+                                                  contact_stiffness=k).sum()
+                   for k in stiffness] for speed in v])  # fmt: skip
 sig = (sigma, sigma)
+tau = hertz.contact_duration(v, sigma=sig)
 ds = xr.Dataset(
     {
         "dissipation": (("omega_max", "v"), loss, {"long_name": "1 - ε² of the first-order "
                         "model, head-on, identical spheres", "units": "1"}),
         "wall_time_s": (("omega_max", "v"), wall, {"long_name": "wall time of one point "
                         "(the first includes compiling)", "units": "s"}),
-        "hertz_duration": ("v", hertz.contact_duration(v, sigma=sig), {"long_name":
-                           "Hertz contact duration (C.5)", "units": "time"}),
+        "hertz_duration": ("v", tau, {"long_name": "Hertz contact duration (C.5)",
+                                      "units": "time"}),
+        "stiffened_dissipation": (("v", "stiffness"), stiff, {"long_name": "1 - ε² of the "
+                                  "first-order model with k times Hertz' force, at the "
+                                  "largest omega_max", "units": "1"}),
+        "stiffened_duration": (("v", "stiffness"), tau[:, None] * stiffness[None, :] ** -0.4,
+                               {"long_name": "duration of that pulse", "units": "time"}),
         "hertz_overlap": ("v", hertz.max_overlap(v, sigma=sig), {"long_name":
                           "Hertz maximum overlap", "units": "length"}),
     },
     coords={"omega_max": ("omega_max", omega, {"long_name": "omega_max of the mode set",
                                                 "units": "1 / time"}),
-            "v": ("v", v, {"long_name": "approach speed", "units": "length over time"})},
+            "v": ("v", v, {"long_name": "approach speed", "units": "length over time"}),
+            "stiffness": ("stiffness", stiffness, {"long_name": "factor k on Hertz' force",
+                                                   "units": "1"})},
 )  # fmt: skip
 write_dataset(ds, snakemake.output[0], config=cfg | {"sigma": sigma}, seed=[],  # noqa: F821
               workflow_rule="spheres_first_order")  # fmt: skip

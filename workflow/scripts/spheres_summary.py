@@ -20,7 +20,9 @@ for name in claims.claim.values:
 first = read_dataset(snakemake.input.first_order).rename(  # noqa: F821
     {"omega_max": "first_order_omega_max", "v": "first_order_v",
      "dissipation": "first_order_dissipation", "wall_time_s": "first_order_wall_time_s",
-     "hertz_duration": "hertz_duration_v",
+     "hertz_duration": "hertz_duration_v", "stiffness": "first_order_stiffness",
+     "stiffened_dissipation": "first_order_stiffened_dissipation",
+     "stiffened_duration": "first_order_stiffened_duration",
      "hertz_overlap": "hertz_overlap_v"})  # fmt: skip
 out = xr.merge([summary, claims, first], combine_attrs="override")
 out.attrs = {}

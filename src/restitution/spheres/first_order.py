@@ -118,7 +118,7 @@ def _sphere_energy(omega_max, sigma, radius, mass, times, force, a):
 
 
 def vibrational_energy(v, omega_max, *, sigma=1 / 3, radii=(1.0, 1.0), masses=None,
-                       points=4001):  # fmt: skip
+                       points=4001, contact_stiffness=1.0):  # fmt: skip
     """The energy each sphere's modes keep after the Hertz pulse, over μv²/2.
 
     Parameters
@@ -136,6 +136,10 @@ def vibrational_energy(v, omega_max, *, sigma=1 / 3, radii=(1.0, 1.0), masses=No
         :func:`~restitution.spheres.collide`).
     points : int
         Time steps of the pulse.
+    contact_stiffness : float
+        Factor k on Hertz' force (C.2) (D of (C.3) divided by k; 1: Hertz). The pulse
+        then lasts k^{−2/5} as long; this asks how the loss depends on the duration
+        of the pulse alone, for a contact stiffer than Hertz'.
 
     Returns
     -------
@@ -147,7 +151,12 @@ def vibrational_energy(v, omega_max, *, sigma=1 / 3, radii=(1.0, 1.0), masses=No
         _, masses, _ = thesis_units(radii, tuple(r**3 for r in radii), (1.0, 1.0))
     masses = _check_pair("masses", masses)
     sig = (float(sigma), float(sigma))
-    times, delta, force = hertz_pulse(v, points=points, radii=radii, masses=masses, sigma=sig)
+    if not (math.isfinite(contact_stiffness) and contact_stiffness > 0):
+        raise ValueError(f"contact_stiffness must be > 0 (got {contact_stiffness!r})")
+    # D ∝ 1/c_t² in (C.3): c_t √k in the contact alone (the modes keep c_t = 1)
+    root = math.sqrt(contact_stiffness)
+    times, delta, force = hertz_pulse(v, points=points, radii=radii, masses=masses, sigma=sig,
+                                      c_t=(root, root))  # fmt: skip
     a = hertz.contact_radius(delta, radii=radii)
     kinetic = 0.5 * masses[0] * masses[1] / (masses[0] + masses[1]) * v * v
     return np.array([float(_sphere_energy(omega_max, sigma, r, m, times, force, a)[1].sum())
