@@ -72,3 +72,19 @@ def test_the_mode_sum_converges_with_omega_max():
     loss = [1 - first_order.restitution_coefficient(0.02, w) ** 2 for w in (20.0, 40.0)]
     assert loss[1] == pytest.approx(loss[0], rel=1e-2)
     assert 1e-4 < loss[1] < 1e-2
+
+
+def test_a_stiffer_contact_gives_a_shorter_pulse_and_more_loss():
+    """k times Hertz' force: the pulse lasts k^{−2/5} as long (C.5 with D/k), and at
+    v = 0.02 a pulse 7 % shorter leaves more energy in the modes (the tail of the
+    pulse's spectrum at the lowest mode)."""
+    k = 1.2
+    times, _, _ = first_order.hertz_pulse(0.02, points=501, c_t=(k**0.5, k**0.5))
+    assert times[-1] == pytest.approx(float(hertz.contact_duration(0.02)) * k**-0.4, rel=1e-9)
+    soft = first_order.vibrational_energy(0.02, 8.0, points=1001).sum()
+    same = first_order.vibrational_energy(0.02, 8.0, points=1001, contact_stiffness=1.0).sum()
+    stiff = first_order.vibrational_energy(0.02, 8.0, points=1001, contact_stiffness=k).sum()
+    assert same == soft
+    assert stiff > 1.3 * soft
+    with pytest.raises(ValueError, match="contact_stiffness"):
+        first_order.vibrational_energy(0.02, 8.0, contact_stiffness=0.0)
