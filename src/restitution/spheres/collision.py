@@ -333,7 +333,7 @@ def least_gap(record, times):
     Between δ-collisions the motion is free, so the state at any time follows from the
     record of :func:`collide` (``record=True``); G is found by the simulator's search
     (:func:`.contact.find_minima`), each time descending from the minima of the time
-    before. G < 0 is an overlap: sampled densely, this audits a collision for contacts
+    before and from the point the last δ-collision touched. G < 0 is an overlap: sampled densely, this audits a collision for contacts
     its time steps stepped over.
 
     Returns
@@ -352,11 +352,17 @@ def least_gap(record, times):
     pair = _pair(spheres, attrs["model"])
     gap, rate = np.empty(times.size), np.empty(times.size)
     starts = np.zeros((1, 2))
+    last = np.searchsorted(record.contact_time.values, times, side="right") - 1
+    points = record.point.values
     for k, t in enumerate(times):
         for sphere, (st, t_ref) in zip(spheres, states, strict=True):
             sphere.centre, sphere.frame = st["centre"][k], st["frame"][k]
             sphere.q, sphere.t_ref = st["q"][k], float(t_ref[k])
             sphere.kick(st["centre_velocity"][k], st["spin"][k], st["p"][k])
+        if last[k] >= 0:  # also from where the last δ-collision touched (G ≈ 0 there)
+            world, c1, _ = pair.set_time(float(t))
+            xi = (world @ (points[last[k]] - c1))[1:]
+            starts = np.concatenate([starts, xi[None, :]])
         minima, _, _, _ = pair.search(float(t), starts)
         gap[k], rate[k] = minima[0, 0], minima[0, 3]
         starts = minima[:, 1:3]
