@@ -333,8 +333,8 @@ def least_gap(record, times):
     Between δ-collisions the motion is free, so the state at any time follows from the
     record of :func:`collide` (``record=True``); G is found by the simulator's search
     (:func:`.contact.find_minima`), each time descending from the minima of the time
-    before and from the point the last δ-collision touched. G < 0 is an overlap: sampled densely, this audits a collision for contacts
-    its time steps stepped over.
+    before and from the point the last δ-collision touched. G < 0 is an overlap:
+    sampled densely, this audits a collision for contacts its time steps stepped over.
 
     Returns
     -------
