@@ -59,18 +59,19 @@ def main(argv=None):
         a = ds.attrs
         rows.append((a["n_modes"][0], mode_set(omega_max).n_max, a["wall_time_s"],
                      a["n_contacts"], a["n_steps"], a["n_gap_evaluations"], a["overshoots"],
-                     a["restitution_coefficient"], a["contact_duration"],
+                     a["rollbacks"], a["restitution_coefficient"], a["contact_duration"],
                      a["delta_collision_span"], a["energy_error"]))  # fmt: skip
         print(f"Omega_{omega_max:g}: {rows[-1][0]} modes, {a['wall_time_s']:.1f} s, "
               f"{a['n_contacts']} delta-collisions, {a['n_gap_evaluations']} gap evaluations, "
-              f"{a['overshoots']} overshoots, eps = {a['restitution_coefficient']:.5f}, "
+              f"{a['overshoots']} overshoots, {a['rollbacks']} rollbacks, "
+              f"eps = {a['restitution_coefficient']:.5f}, "
               f"duration = {a['contact_duration']:.3f}", flush=True)  # fmt: skip
     n_max = np.array([5, 10, 15, 20, 25, 30])
     cost = np.array([_point_cost(int(n)) for n in n_max])
     names = ("n_modes", "n_max", "wall_time", "n_contacts", "n_steps", "n_gap_evaluations",
-             "overshoots", "restitution_coefficient", "contact_duration",
+             "overshoots", "rollbacks", "restitution_coefficient", "contact_duration",
              "delta_collision_span", "energy_error")  # fmt: skip
-    units = ("1", "1", "s", "1", "1", "1", "1", "1", "time (R/c_t)", "time (R/c_t)", "1")
+    units = ("1", "1", "s", "1", "1", "1", "1", "1", "1", "time (R/c_t)", "time (R/c_t)", "1")
     columns = list(zip(*rows, strict=True))
     ds = xr.Dataset(
         {

@@ -133,6 +133,7 @@ spheres:
     regime:      {model: axisymmetric, omega_max: [5, 10, 15, 20, 30], v: [0.001, 0.003, 0.01, 0.03, 0.1], seeds: [1], initial_excitation: 1.0e-9}
   first_order:   # the first-order (Rayleigh) model, milliseconds per point
     v: [0.005, 0.01, 0.02, 0.04, 0.08, 0.1, 0.16, 0.2]
-    omega_max: [15, 20, 25, 40, 60, 100]
+    omega_max: [15, 20, 25, 40, 60]   # converged to 1e-3 from 20 on; 100 costs 30 s a point
     points: 4001
     stiffness: [1.0, 1.1, 1.2, 1.35, 1.5, 1.75, 2.0]   # factors on Hertz' force (pulse shorter by k^-2/5)
+    stiffness_omega_max: 25   # the mode set of those runs

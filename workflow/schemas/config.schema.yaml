@@ -419,8 +419,9 @@ properties:
         type: object
         description: The first-order (Rayleigh) model on a grid of v and omega_max (one job).
         additionalProperties: false
-        required: [v, omega_max, points, stiffness]
+        required: [v, omega_max, points, stiffness, stiffness_omega_max]
         properties:
+          stiffness_omega_max: {type: number, exclusiveMinimum: 0, description: "omega_max of the stiffened runs."}
           stiffness:
             type: array
             minItems: 1

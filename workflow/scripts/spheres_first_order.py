@@ -23,10 +23,10 @@ for i, w in enumerate(omega):
                                                     points=cfg["points"]).sum()  # fmt: skip
         wall[i, j] = time.perf_counter() - start
     log.info("omega_max %g: 1 - eps^2 = %s", w, np.array2string(loss[i], precision=4))
-# the loss of a pulse stiffer (shorter) than Hertz', at the largest omega_max: the
-# delta-collision models' contacts are stiffer than Hertz' at finite omega_max
+# the loss of a pulse stiffer (shorter) than Hertz': the delta-collision models'
+# contacts are stiffer than Hertz' at finite omega_max
 stiffness = np.asarray(cfg["stiffness"], dtype=float)
-stiff = np.array([[first_order.vibrational_energy(speed, omega[-1], sigma=sigma,
+stiff = np.array([[first_order.vibrational_energy(speed, cfg["stiffness_omega_max"], sigma=sigma,
                                                   points=cfg["points"],
                                                   contact_stiffness=k).sum()
                    for k in stiffness] for speed in v])  # fmt: skip
@@ -41,8 +41,8 @@ ds = xr.Dataset(
         "hertz_duration": ("v", tau, {"long_name": "Hertz contact duration (C.5)",
                                       "units": "time"}),
         "stiffened_dissipation": (("v", "stiffness"), stiff, {"long_name": "1 - ε² of the "
-                                  "first-order model with k times Hertz' force, at the "
-                                  "largest omega_max", "units": "1"}),
+                                  "first-order model with k times Hertz' force",
+                                  "units": "1"}),
         "stiffened_duration": (("v", "stiffness"), tau[:, None] * stiffness[None, :] ** -0.4,
                                {"long_name": "duration of that pulse", "units": "time"}),
         "hertz_overlap": ("v", hertz.max_overlap(v, sigma=sig), {"long_name":
