@@ -517,7 +517,7 @@ def collide(omega_max, v, *, b=0.0, radii=(1.0, 1.0), n_max=None, sigma=1 / 3,
     initial = _snapshot(spheres)
     rdot0 = second.velocity - first.velocity
     rows = []
-    t, steps, overshoots, stalls, rollbacks = 0.0, 0, 0, 0, 0
+    t, steps, overshoots, stalls, rollbacks, stuck, front = 0.0, 0, 0, 0, 0, 0, -math.inf
     history = [0.0]  # the times the search stepped to since the last δ-collision
     minima = np.zeros((1, 4))
     # where contacts were found missed: every search also starts there until a
@@ -534,9 +534,12 @@ def collide(omega_max, v, *, b=0.0, radii=(1.0, 1.0), n_max=None, sigma=1 / 3,
             t, minima, world, missed = _back_to_contact(pair, history, t, minima, tolerance)
             if missed:  # it overlapped at the last δ-collision already: undo that one
                 rollbacks += 1
-                if rollbacks > _MAX_ROLLBACKS:
-                    raise RuntimeError(f"more than {_MAX_ROLLBACKS} contacts found missed "
-                                       f"(the last at t = {t:.12g})")  # fmt: skip
+                # undoing and redoing without getting past the latest miss is a cycle
+                stuck = stuck + 1 if t_over <= front else 0
+                front = max(front, t_over)
+                if stuck > _MAX_ROLLBACKS:
+                    raise RuntimeError(f"{stuck} contacts in a row found missed without "
+                                       f"getting past t = {front:.12g}")  # fmt: skip
                 rows.pop()
                 watch = np.concatenate([minima[:1, 1:3], watch])[:_WATCHED]
                 t = _restore(spheres, rows[-1] if rows else None, initial)
@@ -604,8 +607,9 @@ _GRID_STARTS = 4
 #: the sign changes of g'(ρ).
 _AXIS_POINTS = 200
 _KEEP_MINIMA = 6
-#: δ-collisions undone because a contact before them was found missed, per collision.
-_MAX_ROLLBACKS = 100
+#: δ-collisions undone in a row, each found before the latest miss, before the collision
+#: is given up (a cycle: the replay misses the basin again).
+_MAX_ROLLBACKS = 50
 #: Missed basins every search also descends from, and how near (in ξ) a δ-collision
 #: must land to one for it to be dropped.
 _WATCHED = 8
