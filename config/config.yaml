@@ -127,6 +127,7 @@ spheres:
     velocity:    {model: full, omega_max: [15], v: [0.02, 0.04, 0.08, 0.1, 0.16], seeds: [1, 2, 3]}
     impact:      {model: full, omega_max: [15], v: [0.1], b: [0.0, 0.25, 0.5, 0.75, 1.0, 1.25, 1.5, 1.75], seeds: [1, 2]}
     size_ratio:  {model: full, omega_max: [20], v: [0.1], radius_ratio: [2.0], seeds: [1, 2]}
+    size_ratio_axisymmetric: {model: axisymmetric, omega_max: [10, 20, 30], v: [0.1], radius_ratio: [1.0, 2.0, 3.0, 5.0], seeds: [1]}
     models:      {model: [full, axisymmetric], omega_max: [15, 20, 25], v: [0.02, 0.1], seeds: [1]}
     convergence: {model: axisymmetric, omega_max: [15, 20, 30, 40, 60], v: [0.02, 0.1], seeds: [1]}
     # the noise is scaled down so that its energy stays below the slowest collision's
@@ -137,3 +138,6 @@ spheres:
     points: 4001
     stiffness: [1.0, 1.1, 1.2, 1.35, 1.5, 1.75, 2.0]   # factors on Hertz' force (pulse shorter by k^-2/5)
     stiffness_omega_max: 25   # the mode set of those runs
+    # 1 - eps^2 against R2/R1 (one material, head-on); the larger sphere's modes up to
+    # omega_max (R2/R1 + 1)/2 in its own units: R2/R1 = 10 costs a minute at 10
+    size_ratio: {v: 0.1, omega_max: 10.0, ratios: [1.0, 1.5, 2.0, 3.0, 5.0, 7.0, 10.0]}

@@ -224,6 +224,7 @@ SWEEP_FIGURES = {
     "bench_spheres_models": ("models", lambda points: []),
     "spheres_convergence": ("convergence", lambda points: []),
     "spheres_regime": ("regime", lambda points: []),
+    "spheres_size_ratio": ("size_ratio_axisymmetric", lambda points: []),
 }
 
 

@@ -412,15 +412,28 @@ properties:
           combination of the listed values is one job; points shared by two sweeps run
           once. The figures of ch. 5.3 read the sweeps table_5_1 (Figs. 5.7-5.9, Table
           5.1), velocity (Figs. 5.11-5.14), impact (Figs. 5.15, 5.16), size_ratio (Figs.
-          5.17, 5.18), models (cost against accuracy), convergence and regime.
-        required: [table_5_1, velocity, impact, size_ratio, models, convergence, regime]
+          5.17, 5.18), size_ratio_axisymmetric (the loss against R2/R1), models (cost
+          against accuracy), convergence and regime.
+        required: [table_5_1, velocity, impact, size_ratio, size_ratio_axisymmetric, models, convergence, regime]
         additionalProperties: {$ref: "#/$defs/sphere_sweep"}
       first_order:
         type: object
         description: The first-order (Rayleigh) model on a grid of v and omega_max (one job).
         additionalProperties: false
-        required: [v, omega_max, points, stiffness, stiffness_omega_max]
+        required: [v, omega_max, points, stiffness, stiffness_omega_max, size_ratio]
         properties:
+          size_ratio:
+            type: object
+            additionalProperties: false
+            required: [v, omega_max, ratios]
+            description: The first-order 1 - eps^2 against R2/R1 (one material, head-on).
+            properties:
+              v: {type: number, exclusiveMinimum: 0}
+              omega_max: {type: number, exclusiveMinimum: 0}
+              ratios:
+                type: array
+                minItems: 1
+                items: {type: number, minimum: 1}
           stiffness_omega_max: {type: number, exclusiveMinimum: 0, description: "omega_max of the stiffened runs."}
           stiffness:
             type: array

@@ -332,6 +332,48 @@ def spheres_convergence(fig):
     fig.suptitle("Convergence to Hertz with the number of modes", fontsize=10)
 
 
+#: Hunter (1957), as quoted by K. L. Johnson, Contact Mechanics (1985), sec. 11.4: a
+#: sphere striking an elastic half-space at v loses the fraction 1.04 (v/c₀)^{3/5} of its
+#: energy to elastic waves, c₀ = √(E/ρ) the bar velocity (σ = 0.3).
+HUNTER = 1.04
+
+
+def spheres_size_ratio(fig):
+    ax = fig.subplots()
+    ratio = SUMMARY.first_order_radius_ratio.values
+    shares = SUMMARY.first_order_ratio_dissipation
+    ax.plot(ratio, shares.sum("first_order_sphere"), "k-", lw=1.0, label="first-order, total")
+    ax.plot(ratio, shares.sel(first_order_sphere=2), "k--", lw=0.8,
+            label="first-order, the larger sphere")  # fmt: skip
+    for j, w in enumerate(np.unique(SWEEP.omega_max.values)):
+        rows = SWEEP.isel(point=np.flatnonzero(SWEEP.omega_max.values == w))
+        order = np.argsort(rows.radius_ratio.values)
+        ax.plot(rows.radius_ratio.values[order], rows.dissipation.values[order], f"C{j}s:",
+                ms=5, label=f"axisymmetric, Ω{w:g}")  # fmt: skip
+    full = pick(model="full", radius_ratio=None, seed=None, noise=None)
+    full = full.isel(point=np.flatnonzero((full.radius_ratio.values > 1)
+                                          & (full.v.values == SWEEP.v.values[0])))  # fmt: skip
+    for w in np.unique(full.omega_max.values):
+        rows = full.isel(point=np.flatnonzero(full.omega_max.values == w))
+        r, mean, err = over_seeds(rows, "dissipation", "radius_ratio")
+        ax.errorbar(r, mean, yerr=err, fmt="C3o", ms=5, capsize=2, label=f"full, Ω{w:g}")
+    v = float(SWEEP.v.values[0])
+    sigma = float(SUMMARY.attrs.get("sigma", 1 / 3)) if "sigma" in SUMMARY.attrs else 1 / 3
+    c0 = np.sqrt(2 * (1 + sigma))  # bar velocity over c_t
+    ax.axhline(
+        HUNTER * (v / c0) ** 0.6,
+        color="C2",
+        lw=1.0,
+        label=f"half-space (Hunter): 1.04 (v/c₀)^(3/5) = {HUNTER * (v / c0) ** 0.6:.3f}",
+    )
+    ax.plot([2.0], [1 - 0.9645**2], "C3*", ms=10, label="thesis, Ω₂₀")
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    finish_axes(
+        ax, "R₂ / R₁ (one material)", "1 − ε²", f"Loss against the size ratio, head-on, v = {v:g}"
+    )
+
+
 def spheres_regime(fig):
     rows = SWEEP
     ax = fig.subplots()

@@ -6,7 +6,7 @@ import numpy as np
 import xarray as xr
 
 from restitution.io import write_dataset
-from restitution.spheres import first_order, hertz
+from restitution.spheres import first_order, hertz, thesis_units
 from restitution.workflow_support import setup_script
 
 log = setup_script(snakemake)  # noqa: F821
@@ -30,6 +30,16 @@ stiff = np.array([[first_order.vibrational_energy(speed, cfg["stiffness_omega_ma
                                                   points=cfg["points"],
                                                   contact_stiffness=k).sum()
                    for k in stiffness] for speed in v])  # fmt: skip
+# against the size ratio, one material: radii and masses in the units (5.4)-(5.6)
+ratio_cfg = cfg["size_ratio"]
+ratios = np.asarray(ratio_cfg["ratios"], dtype=float)
+shares = np.empty((ratios.size, 2))
+for i, r in enumerate(ratios):
+    radii, masses, _ = thesis_units((1.0, r), (1.0, r**3), (1.0, 1.0))
+    shares[i] = first_order.vibrational_energy(ratio_cfg["v"], ratio_cfg["omega_max"],
+                                               sigma=sigma, radii=radii, masses=masses,
+                                               points=cfg["points"])  # fmt: skip
+    log.info("R2/R1 = %g: 1 - eps^2 = %.4f (larger sphere %.4f)", r, shares[i].sum(), shares[i, 1])
 sig = (sigma, sigma)
 tau = hertz.contact_duration(v, sigma=sig)
 ds = xr.Dataset(
@@ -38,6 +48,9 @@ ds = xr.Dataset(
                         "model, head-on, identical spheres", "units": "1"}),
         "wall_time_s": (("omega_max", "v"), wall, {"long_name": "wall time of one point "
                         "(the first includes compiling)", "units": "s"}),
+        "ratio_dissipation": (("radius_ratio", "sphere"), shares, {"long_name": "each "
+                              "sphere's share of 1 - ε², first-order model, at "
+                              "spheres.first_order.size_ratio.v", "units": "1"}),
         "hertz_duration": ("v", tau, {"long_name": "Hertz contact duration (C.5)",
                                       "units": "time"}),
         "stiffened_dissipation": (("v", "stiffness"), stiff, {"long_name": "1 - ε² of the "
@@ -51,6 +64,8 @@ ds = xr.Dataset(
     coords={"omega_max": ("omega_max", omega, {"long_name": "omega_max of the mode set",
                                                 "units": "1 / time"}),
             "v": ("v", v, {"long_name": "approach speed", "units": "length over time"}),
+            "radius_ratio": ("radius_ratio", ratios, {"long_name": "R2 / R1", "units": "1"}),
+            "sphere": ("sphere", [1, 2], {"long_name": "sphere (2: the larger)", "units": "1"}),
             "stiffness": ("stiffness", stiffness, {"long_name": "factor k on Hertz' force",
                                                    "units": "1"})},
 )  # fmt: skip

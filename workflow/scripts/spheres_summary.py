@@ -23,6 +23,9 @@ first = read_dataset(snakemake.input.first_order).rename(  # noqa: F821
      "hertz_duration": "hertz_duration_v", "stiffness": "first_order_stiffness",
      "stiffened_dissipation": "first_order_stiffened_dissipation",
      "stiffened_duration": "first_order_stiffened_duration",
+     "radius_ratio": "first_order_radius_ratio",
+     "ratio_dissipation": "first_order_ratio_dissipation",
+     "sphere": "first_order_sphere",
      "hertz_overlap": "hertz_overlap_v"})  # fmt: skip
 out = xr.merge([summary, claims, first], combine_attrs="override")
 out.attrs = {}
