@@ -531,7 +531,8 @@ def collide(omega_max, v, *, b=0.0, radii=(1.0, 1.0), n_max=None, sigma=1 / 3,
         if minima[0, 0] < -tolerance:  # landed in an overlap: back to the first zero
             overshoots += 1
             t_over, g_over = t, float(minima[0, 0])
-            t, minima, world, missed = _back_to_contact(pair, history, t, minima, tolerance)
+            t, minima, world, missed = _back_to_contact(pair, history, t, minima, tolerance,
+                                                        watch)  # fmt: skip
             if missed:  # it overlapped at the last δ-collision already: undo that one
                 rollbacks += 1
                 # undoing and redoing without getting past the latest miss is a cycle
@@ -654,7 +655,7 @@ def _bounded_step(spheres, gaps, rates):
     return max(step, 1e-15)
 
 
-def _back_to_contact(pair, history, t_hi, minima, tolerance):
+def _back_to_contact(pair, history, t_hi, minima, tolerance, watch=None):
     """First time in (t_lo, t_hi] at which the surfaces touch while approaching,
     0 ≤ G ≤ ``tolerance`` and dG/dt < 0, given G(t_hi) < 0; t_lo is the latest of the
     times ``history`` (those stepped to since the last δ-collision, that one first) at
@@ -672,12 +673,16 @@ def _back_to_contact(pair, history, t_hi, minima, tolerance):
     evaluation descends from the minima found at both ends, so that G is the same
     function of time throughout.
 
+    Every search also descends from the points ``watch`` (rows ξ), the basins found
+    missed before.
+
     Returns the time, the minima and contact frame there, and ``missed``.
     """
+    watch = np.empty((0, 2)) if watch is None else watch
     starts = minima[:, 1:3]
     g_hi = float(minima[0, 0])
     for t_lo in reversed(history):
-        found, world, _, _ = pair.search(t_lo, starts)
+        found, world, _, _ = pair.search(t_lo, np.concatenate([starts, watch]))
         starts = np.concatenate([found[:, 1:3], starts])[: 2 * _KEEP_MINIMA]
         if found[0, 0] >= -tolerance:
             break
@@ -694,7 +699,7 @@ def _back_to_contact(pair, history, t_hi, minima, tolerance):
                 t_mid = 0.5 * (t_lo + t_hi)
         else:
             t_mid = 0.5 * (t_lo + t_hi)
-        found, world, _, _ = pair.search(t_mid, starts)
+        found, world, _, _ = pair.search(t_mid, np.concatenate([starts, watch]))
         starts = np.concatenate([found[:, 1:3], known])[: 2 * _KEEP_MINIMA]
         g, rate = float(found[0, 0]), float(found[0, 3])
         if g < 0:
@@ -709,7 +714,7 @@ def _back_to_contact(pair, history, t_hi, minima, tolerance):
             if side == 1:
                 g_hi *= 0.5
             side = 1
-    found, world, _, _ = pair.search(t_lo, starts)
+    found, world, _, _ = pair.search(t_lo, np.concatenate([starts, watch]))
     return t_lo, found, world, False
 
 
