@@ -130,6 +130,7 @@ spheres:
     size_ratio_axisymmetric: {model: axisymmetric, omega_max: [10, 20, 30], v: [0.1], radius_ratio: [1.0, 2.0, 3.0, 5.0], seeds: [1]}
     models:      {model: [full, axisymmetric], omega_max: [15, 20, 25], v: [0.02, 0.1], seeds: [1]}
     convergence: {model: axisymmetric, omega_max: [15, 20, 30, 40, 60], v: [0.02, 0.1], seeds: [1]}
+    velocity_axisymmetric: {model: axisymmetric, omega_max: [40], v: [0.01, 0.02, 0.04, 0.08, 0.1, 0.16], seeds: [1]}
     # the noise is scaled down so that its energy stays below the slowest collision's
     regime:      {model: axisymmetric, omega_max: [5, 10, 15, 20, 30], v: [0.001, 0.003, 0.01, 0.03, 0.1], seeds: [1], initial_excitation: 1.0e-9}
   first_order:   # the first-order (Rayleigh) model, milliseconds per point

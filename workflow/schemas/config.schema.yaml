@@ -411,10 +411,10 @@ properties:
           Named sweeps of sphere collisions (restitution.spheres.sweep.grid): every
           combination of the listed values is one job; points shared by two sweeps run
           once. The figures of ch. 5.3 read the sweeps table_5_1 (Figs. 5.7-5.9, Table
-          5.1), velocity (Figs. 5.11-5.14), impact (Figs. 5.15, 5.16), size_ratio (Figs.
+          5.1), velocity and velocity_axisymmetric (Figs. 5.11-5.14), impact (Figs. 5.15, 5.16), size_ratio (Figs.
           5.17, 5.18), size_ratio_axisymmetric (the loss against R2/R1), models (cost
           against accuracy), convergence and regime.
-        required: [table_5_1, velocity, impact, size_ratio, size_ratio_axisymmetric, models, convergence, regime]
+        required: [table_5_1, velocity, velocity_axisymmetric, impact, size_ratio, size_ratio_axisymmetric, models, convergence, regime]
         additionalProperties: {$ref: "#/$defs/sphere_sweep"}
       first_order:
         type: object

@@ -187,12 +187,23 @@ def fig_5_14(fig):
     ax.errorbar(v, eps, yerr=err, fmt="C0o-", ms=4, capsize=2,
                 label=f"full, Ω{w_full:g} (mean ± sd over seeds)")  # fmt: skip
     axi = pick(model="axisymmetric", seed=None, noise=None)
-    if axi.sizes["point"]:
-        top = float(axi.omega_max.max())
-        axi = axi.isel(point=np.flatnonzero(axi.omega_max.values == top))
-        order = np.argsort(axi.v.values)
-        ax.plot(axi.v.values[order], axi.epsilon.values[order], "C2s--", ms=4,
-                label=f"axisymmetric, Ω{top:g}")  # fmt: skip
+    if axi.sizes["point"]:  # at each v the largest omega_max run there
+        best = [
+            int(
+                np.flatnonzero(axi.v.values == speed)[
+                    np.argmax(axi.omega_max.values[axi.v.values == speed])
+                ]
+            )
+            for speed in np.unique(axi.v.values)
+        ]
+        axi = axi.isel(point=best)
+        ax.plot(
+            axi.v.values,
+            axi.epsilon.values,
+            "C2s--",
+            ms=4,
+            label="axisymmetric, Ω" + ", Ω".join(f"{w:g}" for w in axi.omega_max.values),
+        )
     first = SUMMARY.first_order_dissipation
     w_first = float(first.first_order_omega_max.max())
     eps_first = np.sqrt(1 - first.sel(first_order_omega_max=w_first).values)
