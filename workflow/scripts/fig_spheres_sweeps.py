@@ -202,7 +202,8 @@ def fig_5_14(fig):
             axi.epsilon.values,
             "C2s--",
             ms=4,
-            label="axisymmetric, Ω" + ", Ω".join(f"{w:g}" for w in axi.omega_max.values),
+            label=f"axisymmetric, largest ω_max at each v (Ω{axi.omega_max.min():g}"
+            f"–Ω{axi.omega_max.max():g})",
         )
     first = SUMMARY.first_order_dissipation
     w_first = float(first.first_order_omega_max.max())
