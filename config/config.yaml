@@ -123,15 +123,14 @@ spheres:
   # defaults: docs/hertz.md. Larger sets are a change of these lists: omega_max up to
   # 100 for the axisymmetric convergence runs (3 min each), [15, 20] for size_ratio.
   sweeps:
-    table_5_1:   {model: full, omega_max: [15, 20, 25], v: [0.02], seeds: [1, 2, 3]}
-    velocity:    {model: full, omega_max: [15], v: [0.02, 0.04, 0.08, 0.1, 0.16], seeds: [1, 2, 3]}
-    impact:      {model: full, omega_max: [15], v: [0.1], b: [0.0, 0.25, 0.5, 0.75, 1.0, 1.25, 1.5, 1.75], seeds: [1, 2]}
-    size_ratio:  {model: full, omega_max: [20], v: [0.1], radius_ratio: [2.0], seeds: [1, 2]}
-    size_ratio_axisymmetric: {model: axisymmetric, omega_max: [10, 20, 30], v: [0.1], radius_ratio: [1.0, 2.0, 3.0, 5.0], seeds: [1]}
-    models:      {model: [full, axisymmetric], omega_max: [15, 20, 25], v: [0.02, 0.1], seeds: [1]}
-    convergence: {model: axisymmetric, omega_max: [15, 20, 30, 40, 60], v: [0.02, 0.1], seeds: [1]}
-    velocity_axisymmetric: {model: axisymmetric, omega_max: [40], v: [0.01, 0.02, 0.04, 0.08, 0.1, 0.16], seeds: [1]}
-    # the noise is scaled down so that its energy stays below the slowest collision's
+    table_5_1:   {model: full, omega_max: [15, 20, 25], v: [0.02], seeds: [1, 2, 3], initial_excitation: 1.0e-7}
+    velocity:    {model: full, omega_max: [15], v: [0.02, 0.04, 0.08, 0.1, 0.16], seeds: [1, 2, 3], initial_excitation: 1.0e-7}
+    impact:      {model: full, omega_max: [15], v: [0.1], b: [0.0, 0.25, 0.5, 0.75, 1.0, 1.25, 1.5, 1.75], seeds: [1, 2], initial_excitation: 1.0e-7}
+    size_ratio:  {model: full, omega_max: [20], v: [0.1], radius_ratio: [2.0], seeds: [1, 2], initial_excitation: 1.0e-7}
+    size_ratio_axisymmetric: {model: axisymmetric, omega_max: [10, 20, 30], v: [0.1], radius_ratio: [1.0, 2.0, 3.0, 5.0], seeds: [1], initial_excitation: 1.0e-9}
+    models:      {model: [full, axisymmetric], omega_max: [15, 20, 25], v: [0.02, 0.1], seeds: [1], initial_excitation: 1.0e-7}
+    convergence: {model: axisymmetric, omega_max: [15, 20, 30, 40, 60], v: [0.02, 0.1], seeds: [1], initial_excitation: 1.0e-9}
+    velocity_axisymmetric: {model: axisymmetric, omega_max: [40], v: [0.01, 0.02, 0.04, 0.08, 0.1, 0.16], seeds: [1], initial_excitation: 1.0e-9}
     regime:      {model: axisymmetric, omega_max: [5, 10, 15, 20, 30], v: [0.001, 0.003, 0.01, 0.03, 0.1], seeds: [1], initial_excitation: 1.0e-9}
   first_order:   # the first-order (Rayleigh) model, milliseconds per point
     v: [0.005, 0.01, 0.02, 0.04, 0.08, 0.1, 0.16, 0.2]

@@ -144,8 +144,8 @@ def summarise(record, *, times=None):
         times and distances over ``contact``) with the 0-d variables ``epsilon``,
         ``beta``, ``energy_ratio``, ``dissipation`` (1 − ε²), ``contact_duration``,
         ``max_overlap``, ``peak_potential`` (of E_tot − E_kin), ``potential_exponent``
-        (of E_tot − E_kin ∝ δ^a, fitted at the δ-collisions of the approach from 30 to
-        90 % of the largest overlap: 2 harmonic, 5/2 Hertz), ``vibration_kept`` (per
+        (of E_tot − E_kin ∝ δ^a, fitted at the δ-collisions of the approach, halfway
+        up each step, from 30 to 90 % of the largest overlap: 2 harmonic, 5/2 Hertz), ``vibration_kept`` (per
         sphere, the modes' energy after less before), ``rotation_peak`` and
         ``rotation_kept`` (both spheres' rotational energy, largest and after),
         ``dominant_period`` (per sphere, 2π/ω of the mode that gained most),
@@ -169,7 +169,9 @@ def summarise(record, *, times=None):
                          record[f"omega_{i}"].values).sum())
         for i, m in enumerate(masses, start=1) if f"initial_q{i}" in record
     )  # fmt: skip
-    at_potential = (vib.sum(("sphere", "part")).values - noise) / e0
+    after = (vib.sum(("sphere", "part")).values - noise) / e0
+    # a staircase: E jumps at each δ-collision; halfway up each step follows the curve
+    at_potential = 0.5 * (after + np.concatenate([[0.0], after[:-1]]))
     approach = np.arange(at_contact.size) <= int(np.argmax(at_contact)) if at_contact.size else []
     window = approach & (at_contact > 0.3 * top) & (at_contact < 0.9 * top)
     kept, period = [], []

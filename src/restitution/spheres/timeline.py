@@ -191,11 +191,15 @@ def contact_duration(record):
     def excess(t):
         return float(_distance(record, [t])[0]) - reach
 
-    # after the last δ-collision the centres recede on straight lines: past the time at
-    # which they would, at the slowest, be R₁ + R₂ apart, no crossing is left
-    last = record.centre_velocity.values[-1]
-    receding = max(float(np.linalg.norm(last[1] - last[0])), 1e-12)
-    end = times[-1] + 2 * max(0.0, -excess(times[-1])) / receding + 1e-9
+    # after the last δ-collision the centres move on straight lines: |R₀ + V s| = R₁ + R₂
+    # at the larger root s of a quadratic, the last crossing (grazing collisions leave
+    # slowly: V is mostly tangential there)
+    centre = record.centre.values[-1]
+    velocity = record.centre_velocity.values[-1]
+    r0, rel = centre[1] - centre[0], velocity[1] - velocity[0]
+    a, b, c = float(rel @ rel), float(r0 @ rel), float(r0 @ r0) - reach * reach
+    root = (-b + math.sqrt(b * b - a * c)) / a if a > 0 and b * b - a * c >= 0 else 0.0
+    end = times[-1] + max(root, 0.0) * (1 + 1e-9) + 1e-9
     grid = np.union1d(np.linspace(0.0, end, 64 * max(times.size, 8)), times)
     values = _distance(record, grid) - reach
     change = np.flatnonzero(np.sign(values[:-1]) * np.sign(values[1:]) < 0)
