@@ -145,8 +145,9 @@ def summarise(record, *, times=None):
         ``beta``, ``energy_ratio``, ``dissipation`` (1 − ε²), ``contact_duration``,
         ``max_overlap``, ``peak_potential`` (of E_tot − E_kin), ``potential_exponent``
         (of E_tot − E_kin ∝ δ^a, fitted at the δ-collisions of the approach, halfway
-        up each step, from 30 to 90 % of the largest overlap: 2 harmonic, 5/2 Hertz), ``vibration_kept`` (per
-        sphere, the modes' energy after less before), ``rotation_peak`` and
+        up each step, from 30 to 90 % of the largest overlap: 2 harmonic, 5/2 Hertz),
+        ``vibration_kept`` (per sphere, the modes' energy after less before),
+        ``rotation_peak`` and
         ``rotation_kept`` (both spheres' rotational energy, largest and after),
         ``dominant_period`` (per sphere, 2π/ω of the mode that gained most),
         ``n_contacts``, ``overshoots``, ``rollbacks``, ``energy_error``,
