@@ -115,30 +115,6 @@ register_targets(
 # one job per point and seed, points shared between sweeps run once
 # --------------------------------------------------------------------------------------
 
-import re
-from dataclasses import asdict
-
-from restitution.spheres.sweep import grid as sphere_grid
-
-SPHERE_SWEEPS = {name: sphere_grid(**spec) for name, spec in config["spheres"]["sweeps"].items()}
-SPHERE_POINTS = {p.name: p for points in SPHERE_SWEEPS.values() for p in points}
-
-
-def sphere_point_files(sweep=None):
-    """The point files of one sweep (all sweeps: None), in the sweep's order."""
-    points = SPHERE_POINTS.values() if sweep is None else SPHERE_SWEEPS[sweep]
-    return [f"{RESULTS}/spheres/points/{p.name}.nc" for p in points]
-
-
-def sphere_point_minutes(point):
-    """A generous runtime (minutes) for the scheduler: the cost grows like omega_max^4
-    for the full model (modes ~ omega^3, delta-collisions ~ omega) and like omega^3
-    axisymmetric; R2/R1 multiplies the larger sphere's modes by its cube."""
-    w = max(point.omega_max, 1.0) / 25.0
-    full = 2.0 * w**4 * point.radius_ratio**3
-    return int(5 + 5 * (full if point.model == "full" else 0.1 * w**3))
-
-
 rule spheres_point:
     """One collision of a sweep, summarised (restitution.spheres.sweep.summarise)."""
     output:
@@ -196,41 +172,6 @@ rule spheres_summary:
 
 
 register_targets([f"{RESULTS}/spheres/summary.nc"])
-
-
-def _first_seed(points):
-    seed = min(p.seed for p in points)
-    return [p for p in points if p.seed == seed]
-
-
-def _nearest_b(points, b):
-    """The first seed's point of the impact sweep with b closest to ``b``."""
-    return [min(_first_seed(points), key=lambda p: abs(p.b - b))]
-
-
-# figure: (its sweep, the points whose time series it draws)
-SWEEP_FIGURES = {
-    "fig_5_7": ("table_5_1", _first_seed),
-    "fig_5_8": ("table_5_1", _first_seed),
-    "fig_5_9": ("table_5_1", _first_seed),
-    "fig_5_11": ("velocity", _first_seed),
-    "fig_5_12": ("velocity", _first_seed),
-    "fig_5_13": ("velocity", _first_seed),
-    "fig_5_14": ("velocity", _first_seed),
-    "fig_5_15": ("impact", lambda points: _nearest_b(points, 1.5)),
-    "fig_5_16": ("impact", _first_seed),
-    "fig_5_17": ("size_ratio", lambda points: _first_seed(points)[:1]),
-    "fig_5_18": ("size_ratio", lambda points: _first_seed(points)[:1]),
-    "bench_spheres_models": ("models", lambda points: []),
-    "spheres_convergence": ("convergence", lambda points: []),
-    "spheres_regime": ("regime", lambda points: []),
-    "spheres_size_ratio": ("size_ratio_axisymmetric", lambda points: []),
-}
-
-
-def sweep_figure_points(figure):
-    sweep, choose = SWEEP_FIGURES[figure]
-    return [f"{RESULTS}/spheres/points/{p.name}.nc" for p in choose(SPHERE_SWEEPS[sweep])]
 
 
 rule spheres_sweep_figure:
