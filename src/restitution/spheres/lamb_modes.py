@@ -53,7 +53,7 @@ import math
 import numpy as np
 import xarray as xr
 from scipy.optimize import brentq
-from scipy.special import roots_legendre, spherical_jn
+from scipy.special import factorial2, roots_legendre, spherical_jn
 
 __all__ = [
     "KINDS",
@@ -85,10 +85,23 @@ def speed_ratio(sigma):
 
 
 def _bessel(n, x):
-    """j_n(x)/x^n and x j_n'(x)/x^n (positive scale factors: no new zeros or poles)."""
+    """j_n(x)/x^n and x j_n'(x)/x^n (positive scale factors: no new zeros or poles).
+
+    Where x^n underflows (x ≲ 10^(−300/n), far below any root) the ratios take their
+    small-x limits 1/(2n+1)!! and n/(2n+1)!! instead of 0/0.
+    """
     j = spherical_jn(n, x)
     dj = spherical_jn(n, x, derivative=True)
-    return j / x**n, dj * x / x**n
+    with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
+        scale = np.power(np.asarray(x, dtype=float), n)
+        ratio, derivative = j / scale, dj * x / scale
+    lost = ~np.isfinite(ratio) | (scale == 0)
+    if np.any(lost):
+        with np.errstate(over="ignore"):
+            limit = 1.0 / float(factorial2(2 * n + 1, exact=False))
+        ratio = np.where(lost, limit, ratio)
+        derivative = np.where(lost, n * limit, derivative)
+    return ratio, derivative
 
 
 def frequency_determinant(n, k, sigma, kind="spheroidal"):
