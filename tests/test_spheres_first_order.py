@@ -9,12 +9,14 @@ from scipy.integrate import solve_ivp
 from restitution.spheres import first_order, hertz, mode_set
 
 
-def test_fourier_integral_is_exact_for_piecewise_linear_functions():
+@pytest.mark.parametrize("t", [np.array([0.0, 0.3, 0.55, 1.0]), np.linspace(0.0, 1.0, 4)],
+                         ids=["unequal steps", "equal steps"])  # fmt: skip
+def test_fourier_integral_is_exact_for_piecewise_linear_functions(t):
     """∫₀¹ f(t) e^{iωt} dt of a piecewise linear f on three panels, at ω dt from 1e-5 to
-    far beyond 1, against scipy's QAWO quadrature of the cosine and sine parts."""
+    far beyond 1, against scipy's QAWO quadrature of the cosine and sine parts (equal
+    steps take the path with one pair of panel weights per mode)."""
     from scipy.integrate import quad
 
-    t = np.array([0.0, 0.3, 0.55, 1.0])
     f = np.array([0.2, 1.0, -0.4, 0.7])
     omega = np.array([1e-5, 0.05, 0.7, 40.0, 900.0])
     got = first_order._fourier(np.tile(f, (omega.size, 1)), t, omega)

@@ -205,18 +205,12 @@ def restitution_coefficient(v, omega_max, *, sigma=1 / 3, points=4001, by_mode=F
     return eps
 
 
-def _fourier(values, times, omega):
-    """∫ f(t) e^{iωt} dt of each row of ``values`` (one ω per row), f piecewise linear
-    between the times: exact per panel, so no condition on ω dt."""
-    h = np.diff(times)[None, :]
-    f0, f1 = values[:, :-1], values[:, 1:]
-    w = np.asarray(omega, dtype=float)[:, None]
-    x = w * h
+def _panel_weights(x, h):
+    """∫₀^h e^{iωs} ds and ∫₀^h (s/h) e^{iωs} ds with x = ωh: closed forms, and for small
+    x (where they cancel) their series Σ (ix)^k/(k+1)! and Σ (ix)^k/(k!(k+2)), to 1e-14."""
     small = np.abs(x) < 0.1
     xs = np.where(small, 1.0, x)
     ex = np.exp(1j * xs)
-    # ∫₀^h e^{iωs} ds and ∫₀^h (s/h) e^{iωs} ds with x = ωh: closed forms, and for small
-    # x (where they cancel) their series Σ (ix)^k/(k+1)! and Σ (ix)^k/(k!(k+2)), to 1e-14
     a0 = h * (ex - 1) / (1j * xs)
     a1 = h * (-1j * ex / xs + (ex - 1) / xs**2)
     if np.any(small):
@@ -229,5 +223,20 @@ def _fourier(values, times, omega):
             term = term * 1j * x / (k + 1)
         a0 = np.where(small, h * s0, a0)
         a1 = np.where(small, h * s1, a1)
+    return a0, a1
+
+
+def _fourier(values, times, omega):
+    """∫ f(t) e^{iωt} dt of each row of ``values`` (one ω per row), f piecewise linear
+    between the times: exact per panel, so no condition on ω dt."""
+    h = np.diff(times)
+    w = np.asarray(omega, dtype=float)[:, None]
+    f0, df = values[:, :-1], np.diff(values, axis=1)
     start = np.exp(1j * w * times[None, :-1])
-    return np.sum(start * (f0 * a0 + (f1 - f0) * a1), axis=1)
+    if np.allclose(h, h[0], rtol=1e-12, atol=0.0):
+        # equal steps: the panel weights are one pair per mode
+        a0, a1 = _panel_weights(w * h[0], h[0])
+        return (a0 * np.sum(start * f0, axis=1, keepdims=True)
+                + a1 * np.sum(start * df, axis=1, keepdims=True))[:, 0]  # fmt: skip
+    a0, a1 = _panel_weights(w * h[None, :], h[None, :])
+    return np.sum(start * (f0 * a0 + df * a1), axis=1)
