@@ -159,8 +159,12 @@ def vibrational_energy(v, omega_max, *, sigma=1 / 3, radii=(1.0, 1.0), masses=No
                                       c_t=(root, root))  # fmt: skip
     a = hertz.contact_radius(delta, radii=radii)
     kinetic = 0.5 * masses[0] * masses[1] / (masses[0] + masses[1]) * v * v
-    return np.array([float(_sphere_energy(omega_max, sigma, r, m, times, force, a)[1].sum())
-                     for r, m in zip(radii, masses, strict=True)]) / kinetic  # fmt: skip
+    kept = {}  # identical spheres keep the same energy: computed once
+    for sphere in zip(radii, masses, strict=True):
+        if sphere not in kept:
+            kept[sphere] = float(_sphere_energy(omega_max, sigma, *sphere, times, force,
+                                                a)[1].sum())  # fmt: skip
+    return np.array([kept[sphere] for sphere in zip(radii, masses, strict=True)]) / kinetic
 
 
 def restitution_coefficient(v, omega_max, *, sigma=1 / 3, points=4001, by_mode=False,
