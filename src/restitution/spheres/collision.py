@@ -217,6 +217,9 @@ class _Pair:
         self.spacing = min(
             (math.pi * s.radius / (s.modes.n_max + 0.5) for s in (first, second)
              if len(s.modes)), default=0.0)  # fmt: skip
+        # basins found missed (rows ξ): every search also descends from them until a
+        # δ-collision lands there, so that the replay after a rollback tracks them
+        self.watch = np.empty((0, 2))
         self.evaluations = 0
 
     def set_time(self, t):
@@ -248,8 +251,9 @@ class _Pair:
 
     def search(self, t, starts):
         """Local minima of g at time ``t``, lowest first: rows (G, ξ₁, ξ₂, dG/dt), the
-        contact frame and both centres. Descends from ``starts`` (the previous minima)
-        and from a grid over the contact cap."""
+        contact frame and both centres. Descends from ``starts`` (the previous minima),
+        from the watched basins and from a grid over the contact cap."""
+        starts = np.concatenate([starts, self.watch])
         world, c1, c2 = self.set_time(t)
         s1, s2 = (s.surface for s in self.spheres)
         undeformed = float(np.linalg.norm(c2 - c1)) - s1.radius - s2.radius
@@ -268,6 +272,15 @@ class _Pair:
     def delta_collision(self, t, xi, world, mu):
         """Apply a δ-collision at the minimiser ξ; returns its record row."""
         return _delta_collision(self.spheres, self, t, xi, world, mu)
+
+    def watch_basin(self, xi):
+        """Descend from ξ in every search from now on (a basin found missed)."""
+        self.watch = np.concatenate([np.reshape(xi, (1, 2)), self.watch])[:_WATCHED]
+
+    def touched(self, xi):
+        """A δ-collision landed at ξ: stop watching the basins near it."""
+        if len(self.watch):
+            self.watch = self.watch[np.hypot(*(self.watch - xi).T) > _WATCH_RADIUS]
 
 
 class _AxisPair(_Pair):
@@ -520,19 +533,15 @@ def collide(omega_max, v, *, b=0.0, radii=(1.0, 1.0), n_max=None, sigma=1 / 3,
     t, steps, overshoots, stalls, rollbacks, stuck, front = 0.0, 0, 0, 0, 0, 0, -math.inf
     history = [0.0]  # the times the search stepped to since the last δ-collision
     minima = np.zeros((1, 4))
-    # where contacts were found missed: every search also starts there until a
-    # δ-collision lands there, so that the replay after a rollback tracks the basin
-    watch = np.empty((0, 2))
     while steps < max_steps:
         steps += 1
         if progress is not None and steps % 500 == 0:
             progress(steps, t, len(rows), float(minima[0, 0]))
-        minima, world, c1, c2 = pair.search(t, np.concatenate([minima[:, 1:3], watch]))
+        minima, world, c1, c2 = pair.search(t, minima[:, 1:3])
         if minima[0, 0] < -tolerance:  # landed in an overlap: back to the first zero
             overshoots += 1
             t_over, g_over = t, float(minima[0, 0])
-            t, minima, world, missed = _back_to_contact(pair, history, t, minima, tolerance,
-                                                        watch)  # fmt: skip
+            t, minima, world, missed = _back_to_contact(pair, history, t, minima, tolerance)
             if missed:  # it overlapped at the last δ-collision already: undo that one
                 rollbacks += 1
                 # undoing and redoing without getting past the latest miss is a cycle
@@ -542,7 +551,7 @@ def collide(omega_max, v, *, b=0.0, radii=(1.0, 1.0), n_max=None, sigma=1 / 3,
                     raise RuntimeError(f"{stuck} contacts in a row found missed without "
                                        f"getting past t = {front:.12g}")  # fmt: skip
                 rows.pop()
-                watch = np.concatenate([minima[:1, 1:3], watch])[:_WATCHED]
+                pair.watch_basin(minima[0, 1:3])
                 t = _restore(spheres, rows[-1] if rows else None, initial)
                 history, stalls = [t], 0
                 continue  # on from there, with the missed basin among the starts
@@ -558,8 +567,7 @@ def collide(omega_max, v, *, b=0.0, radii=(1.0, 1.0), n_max=None, sigma=1 / 3,
         if g <= tolerance and rate < 0:
             rows.append(pair.delta_collision(t, xi, world, mu))
             history, stalls = [t], 0
-            if len(watch):
-                watch = watch[np.hypot(*(watch - xi).T) > _WATCH_RADIUS]
+            pair.touched(xi)
             continue
         # the end: receding, and farther apart than the modes can reach
         sep = c2 - c1
@@ -655,7 +663,7 @@ def _bounded_step(spheres, gaps, rates):
     return max(step, 1e-15)
 
 
-def _back_to_contact(pair, history, t_hi, minima, tolerance, watch=None):
+def _back_to_contact(pair, history, t_hi, minima, tolerance):
     """First time in (t_lo, t_hi] at which the surfaces touch while approaching,
     0 ≤ G ≤ ``tolerance`` and dG/dt < 0, given G(t_hi) < 0; t_lo is the latest of the
     times ``history`` (those stepped to since the last δ-collision, that one first) at
@@ -666,23 +674,19 @@ def _back_to_contact(pair, history, t_hi, minima, tolerance, watch=None):
     overlapped at the last δ-collision itself, the contact was missed: it is returned
     there (G < 0) with ``missed`` true, and :func:`collide` undoes that δ-collision.
     Otherwise regula falsi with the Illinois modification (superlinear where plain
-    bisection would halve the bracket 30 times),
-    and bisection while the low end still touches: just after a δ-collision
-    G(t_lo) ≈ 0 and the surfaces recede there, so a secant would only find that same
-    receding contact again. A touching but receding point moves the low end up. Every
-    evaluation descends from the minima found at both ends, so that G is the same
-    function of time throughout.
-
-    Every search also descends from the points ``watch`` (rows ξ), the basins found
-    missed before.
+    bisection would halve the bracket 30 times), and bisection while the low end still
+    touches: just after a δ-collision G(t_lo) ≈ 0 and the surfaces recede there, so a
+    secant would only find that same receding contact again. A touching but receding
+    point moves the low end up. Every evaluation descends from the minima found at both
+    ends (and the pair's watched basins), so that G is the same function of time
+    throughout.
 
     Returns the time, the minima and contact frame there, and ``missed``.
     """
-    watch = np.empty((0, 2)) if watch is None else watch
     starts = minima[:, 1:3]
     g_hi = float(minima[0, 0])
     for t_lo in reversed(history):
-        found, world, _, _ = pair.search(t_lo, np.concatenate([starts, watch]))
+        found, world, _, _ = pair.search(t_lo, starts)
         starts = np.concatenate([found[:, 1:3], starts])[: 2 * _KEEP_MINIMA]
         if found[0, 0] >= -tolerance:
             break
@@ -699,7 +703,7 @@ def _back_to_contact(pair, history, t_hi, minima, tolerance, watch=None):
                 t_mid = 0.5 * (t_lo + t_hi)
         else:
             t_mid = 0.5 * (t_lo + t_hi)
-        found, world, _, _ = pair.search(t_mid, np.concatenate([starts, watch]))
+        found, world, _, _ = pair.search(t_mid, starts)
         starts = np.concatenate([found[:, 1:3], known])[: 2 * _KEEP_MINIMA]
         g, rate = float(found[0, 0]), float(found[0, 3])
         if g < 0:
@@ -714,7 +718,7 @@ def _back_to_contact(pair, history, t_hi, minima, tolerance, watch=None):
             if side == 1:
                 g_hi *= 0.5
             side = 1
-    found, world, _, _ = pair.search(t_lo, np.concatenate([starts, watch]))
+    found, world, _, _ = pair.search(t_lo, starts)
     return t_lo, found, world, False
 
 

@@ -117,6 +117,34 @@ def _sphere_energy(omega_max, sigma, radius, mass, times, force, a):
     return modes, 0.5 * np.abs(amplitude) ** 2 / mass  # |∫Q e^{iωt} dt|²/(2M)
 
 
+def _mode_energies(v, omega_max, sigma, radii, masses, points, contact_stiffness):
+    """Each sphere's modes and the energy E_ν each keeps, and μv²/2 (see
+    :func:`vibrational_energy` for the arguments)."""
+    radii = _check_pair("radii", radii)
+    if masses is None:
+        _, masses, _ = thesis_units(radii, tuple(r**3 for r in radii), (1.0, 1.0))
+    masses = _check_pair("masses", masses)
+    if not (math.isfinite(contact_stiffness) and contact_stiffness > 0):
+        raise ValueError(f"contact_stiffness must be > 0 (got {contact_stiffness!r})")
+    # D ∝ 1/c_t² in (C.3): c_t √k in the contact alone (the modes keep c_t = 1)
+    root = math.sqrt(contact_stiffness)
+    times, delta, force = hertz_pulse(
+        v,
+        points=points,
+        radii=radii,
+        masses=masses,
+        sigma=(float(sigma), float(sigma)),
+        c_t=(root, root),
+    )
+    a = hertz.contact_radius(delta, radii=radii)
+    kinetic = 0.5 * masses[0] * masses[1] / (masses[0] + masses[1]) * v * v
+    kept = {}  # identical spheres keep the same energies: computed once
+    for sphere in zip(radii, masses, strict=True):
+        if sphere not in kept:
+            kept[sphere] = _sphere_energy(omega_max, sigma, *sphere, times, force, a)
+    return [kept[sphere] for sphere in zip(radii, masses, strict=True)], kinetic
+
+
 def vibrational_energy(v, omega_max, *, sigma=1 / 3, radii=(1.0, 1.0), masses=None,
                        points=4001, contact_stiffness=1.0):  # fmt: skip
     """The energy each sphere's modes keep after the Hertz pulse, over μv²/2.
@@ -146,25 +174,9 @@ def vibrational_energy(v, omega_max, *, sigma=1 / 3, radii=(1.0, 1.0), masses=No
     numpy.ndarray
         (E₁, E₂) / (μv²/2); their sum is 1 − ε².
     """
-    radii = _check_pair("radii", radii)
-    if masses is None:
-        _, masses, _ = thesis_units(radii, tuple(r**3 for r in radii), (1.0, 1.0))
-    masses = _check_pair("masses", masses)
-    sig = (float(sigma), float(sigma))
-    if not (math.isfinite(contact_stiffness) and contact_stiffness > 0):
-        raise ValueError(f"contact_stiffness must be > 0 (got {contact_stiffness!r})")
-    # D ∝ 1/c_t² in (C.3): c_t √k in the contact alone (the modes keep c_t = 1)
-    root = math.sqrt(contact_stiffness)
-    times, delta, force = hertz_pulse(v, points=points, radii=radii, masses=masses, sigma=sig,
-                                      c_t=(root, root))  # fmt: skip
-    a = hertz.contact_radius(delta, radii=radii)
-    kinetic = 0.5 * masses[0] * masses[1] / (masses[0] + masses[1]) * v * v
-    kept = {}  # identical spheres keep the same energy: computed once
-    for sphere in zip(radii, masses, strict=True):
-        if sphere not in kept:
-            kept[sphere] = float(_sphere_energy(omega_max, sigma, *sphere, times, force,
-                                                a)[1].sum())  # fmt: skip
-    return np.array([kept[sphere] for sphere in zip(radii, masses, strict=True)]) / kinetic
+    spheres, kinetic = _mode_energies(v, omega_max, sigma, radii, masses, points,
+                                      contact_stiffness)  # fmt: skip
+    return np.array([float(energy.sum()) for _, energy in spheres]) / kinetic
 
 
 def restitution_coefficient(v, omega_max, *, sigma=1 / 3, points=4001, by_mode=False,
@@ -193,18 +205,11 @@ def restitution_coefficient(v, omega_max, *, sigma=1 / 3, points=4001, by_mode=F
         ε = √(1 − E_vib/(μv²/2)); with ``by_mode`` also each mode's frequency, degree
         and kept energy (sphere 1; energies in the units (5.4)–(5.6)).
     """
-    loss = float(vibrational_energy(v, omega_max, sigma=sigma, radii=radii, masses=masses,
-                                    points=points).sum())  # fmt: skip
+    spheres, kinetic = _mode_energies(v, omega_max, sigma, radii, masses, points, 1.0)
+    loss = sum(float(energy.sum()) for _, energy in spheres) / kinetic
     eps = math.sqrt(1.0 - loss) if loss < 1 else math.nan
     if by_mode:
-        radii = _check_pair("radii", radii)
-        if masses is None:
-            _, masses, _ = thesis_units(radii, tuple(r**3 for r in radii), (1.0, 1.0))
-        sig = (float(sigma), float(sigma))
-        times, delta, force = hertz_pulse(v, points=points, radii=radii, masses=masses,
-                                          sigma=sig)  # fmt: skip
-        a = hertz.contact_radius(delta, radii=radii)
-        modes, energy = _sphere_energy(omega_max, sigma, radii[0], masses[0], times, force, a)
+        modes, energy = spheres[0]
         return eps, (modes.omega, modes.n, energy)
     return eps
 

@@ -164,29 +164,29 @@ def summarise(record, *, times=None):
     # E_tot - E_kin changes only at the δ-collisions: fit it there, on the approach
     reach = float(np.sum(a["radii"]))
     at_contact = reach - record.contact_distance.values
+    # each mode's energy at t = 0 (the noise) and after the last δ-collision
+    has_modes = [f"q{i}" in record and record.sizes[f"mode_{i}"] > 0 and record.sizes["contact"] > 0
+                 for i in (1, 2)]  # fmt: skip
+    before = [_vibration(record[f"initial_q{i}"].values, record[f"initial_p{i}"].values, m,
+                         record[f"omega_{i}"].values) if has else np.zeros(0)
+              for i, m, has in zip((1, 2), masses, has_modes, strict=True)]  # fmt: skip
     vib = record.contact_energy.sel(part=["vibration_kinetic", "vibration_potential"])
-    noise = sum(
-        float(_vibration(record[f"initial_q{i}"].values, record[f"initial_p{i}"].values, m,
-                         record[f"omega_{i}"].values).sum())
-        for i, m in enumerate(masses, start=1) if f"initial_q{i}" in record
-    )  # fmt: skip
-    after = (vib.sum(("sphere", "part")).values - noise) / e0
+    gained = (vib.sum(("sphere", "part")).values - sum(float(e.sum()) for e in before)) / e0
     # a staircase: E jumps at each δ-collision; halfway up each step follows the curve
-    at_potential = 0.5 * (after + np.concatenate([[0.0], after[:-1]]))
-    approach = np.arange(at_contact.size) <= int(np.argmax(at_contact)) if at_contact.size else []
+    at_potential = 0.5 * (gained + np.concatenate([[0.0], gained[:-1]]))
+    approach = np.arange(at_contact.size) <= (int(np.argmax(at_contact)) if at_contact.size else -1)
     window = approach & (at_contact > 0.3 * top) & (at_contact < 0.9 * top)
     kept, period = [], []
-    for i, mass in enumerate(masses, start=1):
-        if f"q{i}" not in record or not record.sizes[f"mode_{i}"] or not record.sizes["contact"]:
+    for i, mass, has, start in zip((1, 2), masses, has_modes, before, strict=True):
+        if not has:
             kept.append(0.0)
             period.append(math.nan)
             continue
         omega = record[f"omega_{i}"].values
-        before = _vibration(record[f"initial_q{i}"].values, record[f"initial_p{i}"].values,
-                            mass, omega)  # fmt: skip
-        after = _vibration(record[f"q{i}"].values[-1], record[f"p{i}"].values[-1], mass, omega)
-        kept.append(float((after - before).sum()) / e0)
-        period.append(2 * math.pi / float(omega[int(np.argmax(after - before))]))
+        gain = _vibration(record[f"q{i}"].values[-1], record[f"p{i}"].values[-1], mass,
+                          omega) - start  # fmt: skip
+        kept.append(float(gain.sum()) / e0)
+        period.append(2 * math.pi / float(omega[int(np.argmax(gain))]))
     rotation = tl.energy.sel(part="rotation").sum("sphere").values / e0
 
     def scalar(value, long_name, units="1"):
