@@ -9,6 +9,7 @@ import numpy as np  # noqa: E402
 
 from restitution.io import finish_axes, read_dataset, save_figure  # noqa: E402
 from restitution.spheres import hertz  # noqa: E402
+from restitution.spheres.sweep import where  # noqa: E402
 
 FIGURE = snakemake.wildcards.figure  # noqa: F821
 SUMMARY = read_dataset(snakemake.input.summary)  # noqa: F821
@@ -60,12 +61,8 @@ def over_seeds(points, variable, x):
 
 
 def pick(**coords):
-    """Summary rows at ``coords`` (head-on, equal spheres, no n_max by default)."""
-    mask = np.ones(SUMMARY.sizes["point"], dtype=bool)
-    for key, want in {"b": 0.0, "radius_ratio": 1.0, "n_max": -1, **coords}.items():
-        if want is not None:
-            mask &= SUMMARY[key].values == want
-    return SUMMARY.isel(point=np.flatnonzero(mask))
+    """Summary rows at ``coords`` (:func:`restitution.spheres.sweep.where`)."""
+    return where(SUMMARY, **coords)
 
 
 def fig_5_7(fig):

@@ -20,6 +20,7 @@ import numpy as np
 import xarray as xr
 
 from . import hertz
+from .sweep import where
 
 __all__ = ["THESIS", "compare"]
 
@@ -50,16 +51,6 @@ THESIS = {
 }  # fmt: skip
 
 
-def _pick(summary, coords):
-    """The points at ``coords`` (values, or predicates of the coordinate's values);
-    head-on, equal spheres and no n_max unless ``coords`` says otherwise."""
-    mask = np.ones(summary.sizes["point"], dtype=bool)
-    for key, want in {"b": 0.0, "radius_ratio": 1.0, "n_max": -1, **coords}.items():
-        values = summary[key].values
-        mask &= want(values) if callable(want) else values == want
-    return summary.isel(point=np.flatnonzero(mask))
-
-
 def _duration_exponent(points):
     """Exponent of τ ∝ v^a fitted over v ≥ 0.04 for each seed; mean and spread."""
     points = points.isel(point=np.flatnonzero(points.v.values >= 0.04))
@@ -88,9 +79,9 @@ def compare(summary):
     rows = []
     for name, (value, quantity, source, coords, variable) in THESIS.items():
         if name == "duration_exponent":
-            values = _duration_exponent(_pick(summary, coords))
+            values = _duration_exponent(where(summary, **coords))
         else:
-            points = _pick(summary, coords)
+            points = where(summary, **coords)
             values = points[variable].values
             if variable == "dominant_period":
                 values = points[variable].sel(sphere=2).values

@@ -27,7 +27,7 @@ import xarray as xr
 from .collision import MODELS, collide, thesis_units
 from .timeline import timeline
 
-__all__ = ["Point", "combine", "grid", "run", "select", "summarise"]
+__all__ = ["Point", "combine", "grid", "run", "select", "summarise", "where"]
 
 
 @dataclass(frozen=True)
@@ -276,3 +276,16 @@ def select(summary, points):
     if missing:
         raise KeyError(f"points not in the summary: {', '.join(missing)}")
     return summary.sel(point=[p.name for p in points])
+
+
+def where(table, **coords):
+    """The rows of a :func:`combine` output at ``coords``: values, predicates of the
+    coordinate's values, or None for any. Head-on (b = 0), equal spheres and no n_max
+    unless ``coords`` says otherwise."""
+    mask = np.ones(table.sizes["point"], dtype=bool)
+    for key, want in {"b": 0.0, "radius_ratio": 1.0, "n_max": -1, **coords}.items():
+        if want is None:
+            continue
+        values = table[key].values
+        mask &= want(values) if callable(want) else values == want
+    return table.isel(point=np.flatnonzero(mask))
