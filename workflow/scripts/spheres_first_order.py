@@ -6,7 +6,8 @@ import numpy as np
 import xarray as xr
 
 from restitution.io import write_dataset
-from restitution.spheres import first_order, hertz, thesis_units
+from restitution.spheres import first_order, hertz
+from restitution.spheres.sweep import one_material
 from restitution.workflow_support import setup_script
 
 log = setup_script(snakemake)  # noqa: F821
@@ -35,7 +36,7 @@ ratio_cfg = cfg["size_ratio"]
 ratios = np.asarray(ratio_cfg["ratios"], dtype=float)
 shares = np.empty((ratios.size, 2))
 for i, r in enumerate(ratios):
-    radii, masses, _ = thesis_units((1.0, r), (1.0, r**3), (1.0, 1.0))
+    radii, masses = one_material(r)
     shares[i] = first_order.vibrational_energy(ratio_cfg["v"], ratio_cfg["omega_max"],
                                                sigma=sigma, radii=radii, masses=masses,
                                                points=cfg["points"])  # fmt: skip
@@ -47,7 +48,7 @@ ds = xr.Dataset(
         "dissipation": (("omega_max", "v"), loss, {"long_name": "1 - ε² of the first-order "
                         "model, head-on, identical spheres", "units": "1"}),
         "wall_time_s": (("omega_max", "v"), wall, {"long_name": "wall time of one point "
-                        "(the first includes compiling)", "units": "s"}),
+                        "(the first of a mode set includes building it)", "units": "s"}),
         "ratio_dissipation": (("radius_ratio", "sphere"), shares, {"long_name": "each "
                               "sphere's share of 1 - ε², first-order model, at "
                               "spheres.first_order.size_ratio.v", "units": "1"}),

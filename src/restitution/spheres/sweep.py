@@ -27,7 +27,7 @@ import xarray as xr
 from .collision import MODELS, collide, thesis_units
 from .timeline import timeline
 
-__all__ = ["Point", "combine", "grid", "run", "select", "summarise", "where"]
+__all__ = ["Point", "combine", "grid", "one_material", "run", "select", "summarise", "where"]
 
 
 @dataclass(frozen=True)
@@ -80,9 +80,15 @@ class Point:
 
     def geometry(self):
         """Radii and masses of the pair in the units (5.4), (5.6)."""
-        ratio = float(self.radius_ratio)
-        radii, masses, _ = thesis_units((1.0, ratio), (1.0, ratio**3), (1.0, 1.0))
-        return radii, masses
+        return one_material(self.radius_ratio)
+
+
+def one_material(radius_ratio):
+    """Radii and masses of two spheres of one material with R₂/R₁ = ``radius_ratio``
+    in the units (5.4), (5.6) (R₂ = 2R₁: radii 3/4, 3/2, masses 9/16, 9/2)."""
+    ratio = float(radius_ratio)
+    radii, masses, _ = thesis_units((1.0, ratio), (1.0, ratio**3), (1.0, 1.0))
+    return radii, masses
 
 
 def _values(value):
