@@ -5,7 +5,8 @@ axisymmetric model, which keeps the m = 0 modes only (exact as long as the colli
 stays symmetric about the line of centres), for growing ω_max: the contact duration
 against Hertz' (C.5), the largest overlap against Hertz' (from (C.4) and μv²/2), ε,
 the δ-collisions and the wall time. Writes
-``benchmarks/out/sphere_convergence.nc``.
+``benchmarks/out/sphere_convergence_v<v>.nc``; mode sets already in that file and not
+run again are kept, so the large ω_max can be added one run at a time.
 
 Usage (from the repository root)::
 
@@ -22,7 +23,7 @@ import xarray as xr
 from restitution.io import write_dataset
 from restitution.spheres import collide, hertz, timeline
 
-OUT = pathlib.Path(__file__).parent / "out" / "sphere_convergence.nc"
+OUT = pathlib.Path(__file__).parent / "out"
 
 
 def main(argv=None):
@@ -62,7 +63,13 @@ def main(argv=None):
         attrs={"v": args.v, "hertz_contact_duration": float(hertz.contact_duration(args.v)),
                "hertz_peak_overlap": float(hertz.max_overlap(args.v))},
     )  # fmt: skip
-    write_dataset(out, OUT, config=vars(args), seed=0)
+    path = OUT / f"sphere_convergence_v{args.v:g}.nc"
+    if path.exists():
+        with xr.open_dataset(path) as old:
+            kept = old.drop_sel(omega_max=[w for w in args.omega_max if w in old.omega_max])
+            out = xr.concat([kept.load(), out], dim="omega_max", data_vars="all")
+        out = out.sortby("omega_max")
+    write_dataset(out, path, config=vars(args), seed=0)
 
 
 if __name__ == "__main__":

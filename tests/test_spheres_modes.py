@@ -70,6 +70,20 @@ def test_roots_agree_with_a_40_digit_evaluation(n):
         assert abs(float(frequency_determinant(n, k, SIGMA))) < 1e-9
 
 
+def test_high_degree_roots_settle_and_agree_with_40_digits():
+    """At n = 82 the roots up to k = 120 (mode set Ω₁₂₀) are found to 1e-10 at every scan
+    resolution: the determinant is of order one there (scaled by h^n k^n it underflowed
+    to 1e-321 near k = 115 and the roots moved by 1e-7 between resolutions)."""
+    from restitution.spheres.lamb_modes import _roots_checked
+
+    roots = _roots_checked(82, 120.0, SIGMA, "spheroidal")
+    assert roots.size == 7
+    assert abs(float(frequency_determinant(82, roots[-1] + 1e-3, SIGMA))) > 1e-6
+    k = roots[-1]
+    lo, hi = _determinant_mp(82, k - 1e-9, SIGMA), _determinant_mp(82, k + 1e-9, SIGMA)
+    assert lo * hi < 0
+
+
 def test_toroidal_spectrum_does_not_depend_on_sigma():
     a = lamb_spectrum(0.1, 10.0, kind="toroidal")
     b = lamb_spectrum(0.4, 10.0, kind="toroidal")

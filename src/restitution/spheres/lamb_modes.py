@@ -21,8 +21,9 @@ vanishes (L = n(n + 1)); for n = 0 only the A row of σ_rr remains. Toroidal mod
 u = j_n(kr) r̂ × ∇₁Y_nm (n ≥ 1), obey k j_n'(k) − j_n(k) = 0. The rigid translation
 (spheroidal n = 1) and rotation (toroidal n = 1) have k = 0 and are not modes here.
 
-The roots k_nl are found on a scan of the determinant, divided by the positive
-h^n k^n so that it neither underflows nor gains poles, at two resolutions: a root pair
+The roots k_nl are found on a scan of the determinant, with each pair (j_n, x j_n') of
+h and of k divided by its norm so that it neither underflows nor gains poles, at two
+resolutions: a root pair
 closer than the scan step would leave no sign change at one resolution and reappear at
 the other, so the step is halved until both resolutions find the same roots. Each root
 is then refined by Brent's method to 1e-13 (well inside the 1e-10 asked of it).
@@ -53,7 +54,7 @@ import math
 import numpy as np
 import xarray as xr
 from scipy.optimize import brentq
-from scipy.special import factorial2, roots_legendre, spherical_jn
+from scipy.special import roots_legendre, spherical_jn
 
 __all__ = [
     "KINDS",
@@ -85,27 +86,31 @@ def speed_ratio(sigma):
 
 
 def _bessel(n, x):
-    """j_n(x)/x^n and x j_n'(x)/x^n (positive scale factors: no new zeros or poles).
+    """j_n(x) and x j_n'(x), both divided by their norm √(j_n² + (x j_n')²) > 0.
 
-    Where x^n underflows (x ≲ 10^(−300/n), far below any root) the ratios take their
-    small-x limits 1/(2n+1)!! and n/(2n+1)!! instead of 0/0.
+    The two never vanish together, so the norm adds no zeros or poles, and it keeps the
+    determinant of order one at every n and x (h^n k^n, the scale it replaces,
+    underflows the determinant near k ≈ 115 at n = 82). Where the norm itself
+    underflows (x far below any root, j_n ∝ x^n) the pair takes the direction of its
+    small-x form, (1, n − x²/(2n + 3)).
     """
+    x = np.asarray(x, dtype=float)
     j = spherical_jn(n, x)
-    dj = spherical_jn(n, x, derivative=True)
-    with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
-        scale = np.power(np.asarray(x, dtype=float), n)
-        ratio, derivative = j / scale, dj * x / scale
-    lost = ~np.isfinite(ratio) | (scale == 0)
+    dj = x * spherical_jn(n, x, derivative=True)
+    norm = np.hypot(j, dj)
+    lost = norm < 1e-250
+    with np.errstate(invalid="ignore", divide="ignore"):
+        j, dj = j / norm, dj / norm
     if np.any(lost):
-        with np.errstate(over="ignore"):
-            limit = 1.0 / float(factorial2(2 * n + 1, exact=False))
-        ratio = np.where(lost, limit, ratio)
-        derivative = np.where(lost, n * limit, derivative)
-    return ratio, derivative
+        ratio = n - x * x / (2 * n + 3)
+        size = np.hypot(1.0, ratio)
+        j, dj = np.where(lost, 1.0 / size, j), np.where(lost, ratio / size, dj)
+    return j, dj
 
 
 def frequency_determinant(n, k, sigma, kind="spheroidal"):
-    """The traction-free condition of degree n at wavenumbers k, divided by h^n k^n > 0.
+    """The traction-free condition of degree n at wavenumbers k, divided by a positive
+    norm of the Bessel functions of h and of k (see ``_bessel``).
 
     Its zeros in k > 0 are the k_nl of the module docstring; the sign carries no meaning.
     """
@@ -117,9 +122,10 @@ def frequency_determinant(n, k, sigma, kind="spheroidal"):
         raise ValueError(f"kind must be one of {KINDS} (got {kind!r})")
     h = k * speed_ratio(sigma)
     big_l = n * (n + 1)
-    jh, djh = _bessel(n, h)  # j/h^n, j'/h^(n−1): h j' = djh · h^n
+    jh, djh = _bessel(n, h)  # j_n(h), h j_n'(h), over their norm
     jk, djk = _bessel(n, k)
-    # every A term carries h^n, every B term k^n, which the scaling removes
+    # every A term is linear in (j_n(h), h j_n'(h)), every B term in (j_n(k), k j_n'(k)):
+    # the two norms divide the determinant by a positive factor
     srr_a = (2 * big_l - k * k) * jh - 4 * djh
     if n == 0:
         return srr_a
