@@ -132,12 +132,12 @@ spheres:
     convergence: {model: axisymmetric, omega_max: [15, 20, 30, 40, 60], v: [0.02, 0.1], seeds: [1], initial_excitation: 1.0e-9}
     velocity_axisymmetric: {model: axisymmetric, omega_max: [40], v: [0.01, 0.02, 0.04, 0.08, 0.1, 0.16], seeds: [1], initial_excitation: 1.0e-9}
     regime:      {model: axisymmetric, omega_max: [5, 10, 15, 20, 30], v: [0.001, 0.003, 0.01, 0.03, 0.1], seeds: [1], initial_excitation: 1.0e-9}
-  first_order:   # the first-order (Rayleigh) model, milliseconds per point
+  first_order:   # the first-order (Rayleigh) model: 20-50 ms a point once its mode set is built
     v: [0.005, 0.01, 0.02, 0.04, 0.08, 0.1, 0.16, 0.2]
-    omega_max: [15, 20, 25, 40, 60]   # converged to 1e-3 from 20 on; 100 costs 30 s a point
+    omega_max: [15, 20, 25, 40, 60]   # converged to 1e-3 from 20 on; the mode set of 100 takes 21 s
     points: 4001
     stiffness: [1.0, 1.1, 1.2, 1.35, 1.5, 1.75, 2.0]   # factors on Hertz' force (pulse shorter by k^-2/5)
     stiffness_omega_max: 25   # the mode set of those runs
     # 1 - eps^2 against R2/R1 (one material, head-on); the larger sphere's modes up to
-    # omega_max (R2/R1 + 1)/2 in its own units: R2/R1 = 10 costs a minute at 10
-    size_ratio: {v: 0.1, omega_max: 10.0, ratios: [1.0, 1.5, 2.0, 3.0, 5.0, 7.0, 10.0]}
+    # omega_max (R2/R1 + 1)/2 in its own units: its mode set takes 24 s at R2/R1 = 20
+    size_ratio: {v: 0.1, omega_max: 10.0, ratios: [1.0, 1.5, 2.0, 3.0, 5.0, 7.0, 10.0, 20.0]}

@@ -39,6 +39,33 @@ def test_the_pulse_is_hertz_collision():
     np.testing.assert_allclose(force, hertz.force(delta), rtol=1e-15)
 
 
+def test_the_scaled_unit_pulse_is_the_integrated_collision():
+    """The pulse scaled from the one dimensionless collision equals μδ̈ = −F(δ) solved
+    directly (DOP853) for unequal spheres (R₂ = 2R₁, c_t √1.3 in the contact)."""
+    keys = dict(radii=(0.75, 1.5), masses=(0.5625, 4.5), c_t=(1.3**0.5, 1.3**0.5))
+    t, delta, _ = first_order.hertz_pulse(0.1, points=801, **keys)
+    mu = 0.5625 * 4.5 / (0.5625 + 4.5)
+    sol = solve_ivp(lambda _, y: [y[1], -float(hertz.force(y[0], **keys)) / mu],
+                    (0.0, t[-1]), [0.0, 0.1], method="DOP853", t_eval=t, rtol=1e-12,
+                    atol=1e-16, first_step=1e-6 * t[-1])  # fmt: skip
+    np.testing.assert_allclose(delta, np.maximum(sol.y[0], 0.0), rtol=0, atol=1e-10 * delta.max())
+
+
+def test_the_amplitude_kernel_matches_the_numpy_fourier_integral():
+    """The fused numba kernel (coupling interpolation, force, phase recurrence) against
+    Q_ν(t) = −F(t) w_ν(a(t)) built in numpy and integrated by :func:`_fourier`."""
+    modes = mode_set(20.0).axisymmetric()
+    t, delta, force = first_order.hertz_pulse(0.1, points=2001)
+    a = hertz.contact_radius(delta)
+    _, energy = first_order._sphere_energy(20.0, 1 / 3, 1.0, 1.0, t, force, a)
+    q = -force[None, :] * first_order._disc_couplings(modes, a)
+    reference = 0.5 * np.abs(first_order._fourier(q, t, modes.omega)) ** 2
+    # the kernel interpolates w_ν(a) in a table of 257 radii, the reference does not:
+    # that moves the modes that keep little (by cancellation in their integral) most
+    np.testing.assert_allclose(energy, reference, rtol=1e-3, atol=1e-6 * reference.max())
+    assert energy.sum() == pytest.approx(reference.sum(), rel=1e-5)
+
+
 def test_disc_couplings_tend_to_the_pole_value_and_fall_for_fine_modes():
     modes = mode_set(30.0).axisymmetric()
     small, large = first_order._disc_couplings(modes, np.array([1e-6, 0.3])).T

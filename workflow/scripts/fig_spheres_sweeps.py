@@ -343,7 +343,8 @@ def spheres_convergence(fig):
 
 #: Hunter (1957), as quoted by K. L. Johnson, Contact Mechanics (1985), sec. 11.4: a
 #: sphere striking an elastic half-space at v loses the fraction 1.04 (v/c₀)^{3/5} of its
-#: energy to elastic waves, c₀ = √(E/ρ) the bar velocity (σ = 0.3).
+#: energy to elastic waves, c₀ = √(E/ρ) the bar velocity (σ = 0.3). Shown beside the
+#: limit derived in restitution.spheres.half_space (1.15 (v/c₀)^{3/5} at σ = 1/3).
 HUNTER = 1.04
 
 
@@ -354,6 +355,10 @@ def spheres_size_ratio(fig):
     ax.plot(ratio, shares.sum("first_order_sphere"), "k-", lw=1.0, label="first-order, total")
     ax.plot(ratio, shares.sel(first_order_sphere=2), "k--", lw=0.8,
             label="first-order, the larger sphere")  # fmt: skip
+    ax.plot(ratio, SUMMARY.first_order_ratio_point_dissipation, "C2.--", lw=0.8,
+            label="first-order, the larger sphere, pulse at its pole")  # fmt: skip
+    ax.plot(ratio, SUMMARY.first_order_ratio_half_space_dissipation, "C2-", lw=0.8,
+            label="a half-space under the same pulse")  # fmt: skip
     for j, w in enumerate(np.unique(SWEEP.omega_max.values)):
         rows = SWEEP.isel(point=np.flatnonzero(SWEEP.omega_max.values == w))
         order = np.argsort(rows.radius_ratio.values)
@@ -369,12 +374,13 @@ def spheres_size_ratio(fig):
     v = float(SWEEP.v.values[0])
     sigma = float(SUMMARY.attrs.get("sigma", 1 / 3)) if "sigma" in SUMMARY.attrs else 1 / 3
     c0 = np.sqrt(2 * (1 + sigma))  # bar velocity over c_t
-    ax.axhline(
-        HUNTER * (v / c0) ** 0.6,
-        color="C2",
-        lw=1.0,
-        label=f"half-space (Hunter): 1.04 (v/c₀)^(3/5) = {HUNTER * (v / c0) ** 0.6:.3f}",
-    )
+    limit = float(SUMMARY.half_space_limit)
+    ax.axhline(limit, color="C2", lw=1.5,
+               label=f"R₂/R₁ → ∞: half-space, {limit / (v / c0) ** 0.6:.3f} (v/c₀)^(3/5) "
+               f"= {limit:.3f}")  # fmt: skip
+    ax.axhline(HUNTER * (v / c0) ** 0.6, color="C2", lw=0.8, ls=":",
+               label=f"Hunter as quoted by Johnson: 1.04 (v/c₀)^(3/5) = "
+               f"{HUNTER * (v / c0) ** 0.6:.3f}")  # fmt: skip
     ax.plot([2.0], [1 - 0.9645**2], "C3*", ms=10, label="thesis, Ω₂₀")
     ax.set_xscale("log")
     ax.set_yscale("log")

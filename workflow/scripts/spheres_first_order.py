@@ -6,7 +6,7 @@ import numpy as np
 import xarray as xr
 
 from restitution.io import write_dataset
-from restitution.spheres import first_order, hertz
+from restitution.spheres import first_order, half_space, hertz
 from restitution.spheres.sweep import one_material
 from restitution.workflow_support import setup_script
 
@@ -35,12 +35,25 @@ stiff = np.array([[first_order.vibrational_energy(speed, cfg["stiffness_omega_ma
 ratio_cfg = cfg["size_ratio"]
 ratios = np.asarray(ratio_cfg["ratios"], dtype=float)
 shares = np.empty((ratios.size, 2))
+point = np.empty(ratios.size)  # the larger sphere's share with the pulse at its pole
+radiated = np.empty(ratios.size)  # what a half-space of its material radiates instead
+speed = ratio_cfg["v"]
 for i, r in enumerate(ratios):
     radii, masses = one_material(r)
-    shares[i] = first_order.vibrational_energy(ratio_cfg["v"], ratio_cfg["omega_max"],
-                                               sigma=sigma, radii=radii, masses=masses,
-                                               points=cfg["points"])  # fmt: skip
-    log.info("R2/R1 = %g: 1 - eps^2 = %.4f (larger sphere %.4f)", r, shares[i].sum(), shares[i, 1])
+    keys = dict(sigma=sigma, radii=radii, masses=masses, points=cfg["points"])
+    shares[i] = first_order.vibrational_energy(speed, ratio_cfg["omega_max"], **keys)
+    point[i] = first_order.vibrational_energy(speed, ratio_cfg["omega_max"], point_force=True,
+                                              **keys)[1]  # fmt: skip
+    t, _, force = first_order.hertz_pulse(speed, points=cfg["points"], radii=radii,
+                                          masses=masses, sigma=(sigma, sigma))  # fmt: skip
+    mu = masses[0] * masses[1] / (masses[0] + masses[1])
+    density = 3 * masses[1] / (4 * np.pi * radii[1] ** 3)
+    radiated[i] = half_space.radiated_energy(t, force, density=density, sigma=sigma) / (
+        0.5 * mu * speed**2
+    )
+    log.info("R2/R1 = %g: 1 - eps^2 = %.4f (larger sphere %.4f; at its pole %.4f, a "
+             "half-space %.4f)", r, shares[i].sum(), shares[i, 1], point[i],
+             radiated[i])  # fmt: skip
 sig = (sigma, sigma)
 tau = hertz.contact_duration(v, sigma=sig)
 ds = xr.Dataset(
@@ -52,6 +65,20 @@ ds = xr.Dataset(
         "ratio_dissipation": (("radius_ratio", "sphere"), shares, {"long_name": "each "
                               "sphere's share of 1 - ε², first-order model, at "
                               "spheres.first_order.size_ratio.v", "units": "1"}),
+        "ratio_point_dissipation": ("radius_ratio", point, {"long_name": "the larger "
+                                    "sphere's share of 1 - ε² with the pulse at its pole",
+                                    "units": "1"}),
+        "ratio_half_space_dissipation": ("radius_ratio", radiated, {"long_name": "energy a "
+                                         "half-space of the larger sphere's material "
+                                         "radiates under the same pulse, over μv²/2",
+                                         "units": "1"}),
+        "half_space_dissipation": ("v", half_space.radiated_fraction(v, sigma=sigma),
+                                   {"long_name": "fraction of mv²/2 a sphere striking a "
+                                    "half-space of its material radiates (first order)",
+                                    "units": "1"}),
+        "half_space_limit": ((), float(half_space.radiated_fraction(speed, sigma=sigma)),
+                             {"long_name": "that fraction at spheres.first_order."
+                              "size_ratio.v", "units": "1"}),
         "hertz_duration": ("v", tau, {"long_name": "Hertz contact duration (C.5)",
                                       "units": "time"}),
         "stiffened_dissipation": (("v", "stiffness"), stiff, {"long_name": "1 - ε² of the "

@@ -25,6 +25,8 @@ first = read_dataset(snakemake.input.first_order).rename(  # noqa: F821
      "stiffened_duration": "first_order_stiffened_duration",
      "radius_ratio": "first_order_radius_ratio",
      "ratio_dissipation": "first_order_ratio_dissipation",
+     "ratio_point_dissipation": "first_order_ratio_point_dissipation",
+     "ratio_half_space_dissipation": "first_order_ratio_half_space_dissipation",
      "sphere": "first_order_sphere",
      "hertz_overlap": "hertz_overlap_v"})  # fmt: skip
 out = xr.merge([summary, claims, first], combine_attrs="override")

@@ -7,7 +7,7 @@ References
    Göttingen (2000).
 """
 
-from . import first_order, hertz
+from . import first_order, half_space, hertz
 from .collision import collide, least_gap, thesis_units
 from .lamb_modes import lamb_spectrum, radial_functions
 from .surface import ModeSet, mode_set
@@ -18,6 +18,7 @@ __all__ = [
     "closest_approach",
     "collide",
     "first_order",
+    "half_space",
     "hertz",
     "lamb_spectrum",
     "least_gap",

@@ -31,6 +31,7 @@ References
 
 from __future__ import annotations
 
+import functools
 import math
 
 import numba
@@ -49,25 +50,35 @@ _DISC_POINTS = 24
 _RADII = 257
 
 
+@functools.lru_cache(maxsize=8)
+def _unit_pulse(points):
+    """x(s) of x'' = −(5/4) x^{3/2}, x(0) = 0, x'(0) = 1 on ``points`` equal steps of
+    s ∈ [0, τv/δ_max]: every Hertz collision is this one with δ = δ_max x and
+    t = s δ_max/v (μδ̈ = −Kδ^{3/2} with K δ_max^{5/2} = (5/4) μv²)."""
+    end = hertz.DURATION_FACTOR
+    s = np.linspace(0.0, end, points)
+    sol = solve_ivp(lambda _, y: [y[1], -1.25 * max(y[0], 0.0) ** 1.5], (0.0, end),
+                    [0.0, 1.0], method="DOP853", t_eval=s, rtol=1e-12, atol=1e-16,
+                    first_step=1e-6 * end)  # fmt: skip
+    x = np.maximum(sol.y[0], 0.0)
+    x.flags.writeable = False  # cached: shared by every caller
+    return s, x
+
+
 def hertz_pulse(v, *, points=4001, radii=(1.0, 1.0), masses=(1.0, 1.0), c_t=(1.0, 1.0),
                 sigma=(1 / 3, 1 / 3)):  # fmt: skip
     """The Hertz collision μδ̈ = −F(δ) at approach speed v, on ``points`` equal steps.
 
-    Returns times t, the overlap δ(t) and the force F(t) from first touch to separation.
+    Returns times t, the overlap δ(t) and the force F(t) from first touch to separation
+    (one dimensionless pulse, integrated once to 1e-12 and scaled by δ_max and δ_max/v).
     """
     keys = dict(radii=radii, masses=masses, c_t=c_t, sigma=sigma)
-    m1, m2 = masses
-    mu = m1 * m2 / (m1 + m2)
-    tau = float(hertz.contact_duration(v, **keys))
-
-    def rhs(t, y):
-        return [y[1], -float(hertz.force(y[0], **keys)) / mu]
-
-    times = np.linspace(0.0, tau, points)
-    sol = solve_ivp(rhs, (0.0, tau), [0.0, float(v)], method="DOP853", t_eval=times,
-                    rtol=1e-12, atol=1e-16, first_step=1e-6 * tau)  # fmt: skip
-    delta = np.maximum(sol.y[0], 0.0)
-    return times, delta, hertz.force(delta, **keys)
+    if not (isinstance(points, (int, np.integer)) and points >= 3):
+        raise ValueError(f"points must be an integer >= 3 (got {points!r})")
+    peak = float(hertz.max_overlap(v, **keys))
+    s, x = _unit_pulse(int(points))
+    delta = peak * x
+    return s * (peak / float(v)), delta, hertz.force(delta, **keys)
 
 
 @numba.njit(cache=True, nogil=True)
@@ -100,24 +111,56 @@ def _disc_couplings(modes, contact_radius):
     return out
 
 
+@numba.njit(cache=True, nogil=True)
+def _pulse_amplitudes(table, low, frac, force, dt, omega, a0, a1, out):
+    """∫ Q_ν(t) e^{iω_ν t} dt for every mode on equal steps dt from t = 0, with
+    Q_ν = −F(t) w_ν(a(t)) and w_ν interpolated in the table: the piecewise linear
+    integral of :func:`_fourier`, with e^{iω t_j} by the recurrence e^{iω dt} (no array
+    of exponentials; the recurrence loses ~1e-13 over 10⁴ steps)."""
+    n_t = force.shape[0]
+    for i in range(table.shape[0]):
+        step = complex(math.cos(omega[i] * dt), math.sin(omega[i] * dt))
+        phase = 1.0 + 0.0j
+        w = table[i, low[0]] * (1.0 - frac[0]) + table[i, low[0] + 1] * frac[0]
+        q = -force[0] * w
+        value, slope = 0.0j, 0.0j
+        for j in range(n_t - 1):
+            w = table[i, low[j + 1]] * (1.0 - frac[j + 1]) + table[i, low[j + 1] + 1] * frac[j + 1]
+            q_next = -force[j + 1] * w
+            value += phase * q
+            slope += phase * (q_next - q)
+            phase *= step
+            q = q_next
+        out[i] = a0[i] * value + a1[i] * slope
+
+
 def _sphere_energy(omega_max, sigma, radius, mass, times, force, a):
     """Energy E_ν each mode of one sphere (radius, mass) keeps from the pulse F(t) on
-    the disc a(t); returns the axisymmetric modes and E_ν."""
+    the disc a(t) (a point force where a = 0 throughout); returns the axisymmetric
+    modes and E_ν."""
     modes = _mode_set(float(omega_max), None, float(sigma), float(radius)).axisymmetric()
     # w_ν is smooth in a: tabulated on _RADII radii and interpolated linearly in a²
     # (∝ δ, the variable in which it is closest to linear)
-    table_a = np.sqrt(np.linspace(0.0, 1.0, _RADII)) * a.max()
+    top = float(a.max())
+    table_a = np.sqrt(np.linspace(0.0, 1.0, _RADII)) * top
     table = _disc_couplings(modes, table_a)
-    position = np.interp(a * a, table_a * table_a, np.arange(_RADII))
+    if top > 0:
+        position = np.interp(a * a, table_a * table_a, np.arange(_RADII))
+    else:
+        position = np.zeros_like(a)
     low = np.minimum(position.astype(np.int64), _RADII - 2)
     frac = position - low
-    couplings = table[:, low] * (1 - frac) + table[:, low + 1] * frac
-    q = -force[None, :] * couplings  # Q_ν(t), (modes, times)
-    amplitude = _fourier(q, times, modes.omega)
+    dt = float(times[1] - times[0])
+    a0, a1 = _panel_weights(modes.omega * dt, dt)
+    amplitude = np.empty(len(modes), dtype=complex)
+    force = np.ascontiguousarray(force, dtype=float)
+    omega = np.ascontiguousarray(modes.omega, dtype=float)
+    _pulse_amplitudes(table, low, frac, force, dt, omega, a0, a1, amplitude)
     return modes, 0.5 * np.abs(amplitude) ** 2 / mass  # |∫Q e^{iωt} dt|²/(2M)
 
 
-def _mode_energies(v, omega_max, sigma, radii, masses, points, contact_stiffness):
+def _mode_energies(v, omega_max, sigma, radii, masses, points, contact_stiffness,
+                   point_force=False):  # fmt: skip
     """Each sphere's modes and the energy E_ν each keeps, and μv²/2 (see
     :func:`vibrational_energy` for the arguments)."""
     radii = _check_pair("radii", radii)
@@ -136,7 +179,7 @@ def _mode_energies(v, omega_max, sigma, radii, masses, points, contact_stiffness
         sigma=(float(sigma), float(sigma)),
         c_t=(root, root),
     )
-    a = hertz.contact_radius(delta, radii=radii)
+    a = np.zeros_like(delta) if point_force else hertz.contact_radius(delta, radii=radii)
     kinetic = 0.5 * masses[0] * masses[1] / (masses[0] + masses[1]) * v * v
     kept = {}  # identical spheres keep the same energies: computed once
     for sphere in zip(radii, masses, strict=True):
@@ -146,7 +189,7 @@ def _mode_energies(v, omega_max, sigma, radii, masses, points, contact_stiffness
 
 
 def vibrational_energy(v, omega_max, *, sigma=1 / 3, radii=(1.0, 1.0), masses=None,
-                       points=4001, contact_stiffness=1.0):  # fmt: skip
+                       points=4001, contact_stiffness=1.0, point_force=False):  # fmt: skip
     """The energy each sphere's modes keep after the Hertz pulse, over μv²/2.
 
     Parameters
@@ -168,6 +211,9 @@ def vibrational_energy(v, omega_max, *, sigma=1 / 3, radii=(1.0, 1.0), masses=No
         Factor k on Hertz' force (C.2) (D of (C.3) divided by k; 1: Hertz). The pulse
         then lasts k^{−2/5} as long; this asks how the loss depends on the duration
         of the pulse alone, for a contact stiffer than Hertz'.
+    point_force : bool
+        Apply the pulse at the pole instead of spreading it over the contact disc, as
+        the half-space limit of :mod:`.half_space` does (it tests that limit).
 
     Returns
     -------
@@ -175,7 +221,7 @@ def vibrational_energy(v, omega_max, *, sigma=1 / 3, radii=(1.0, 1.0), masses=No
         (E₁, E₂) / (μv²/2); their sum is 1 − ε².
     """
     spheres, kinetic = _mode_energies(v, omega_max, sigma, radii, masses, points,
-                                      contact_stiffness)  # fmt: skip
+                                      contact_stiffness, point_force)  # fmt: skip
     return np.array([float(energy.sum()) for _, energy in spheres]) / kinetic
 
 
