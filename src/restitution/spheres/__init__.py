@@ -7,7 +7,7 @@ References
    Göttingen (2000).
 """
 
-from . import first_order, half_space, hertz
+from . import first_order, half_space, hertz, quasi_static
 from .collision import collide, least_gap, thesis_units
 from .lamb_modes import lamb_spectrum, radial_functions
 from .surface import ModeSet, mode_set
@@ -23,6 +23,7 @@ __all__ = [
     "lamb_spectrum",
     "least_gap",
     "mode_set",
+    "quasi_static",
     "radial_functions",
     "surface_at",
     "symmetric_energy",

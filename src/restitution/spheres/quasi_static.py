@@ -1,0 +1,184 @@
+"""The quasi-static contact of two finite elastic spheres, from their m = 0 modes.
+
+Where the collision is slow against the modes that shape the contact, the δ-collision
+models reduce to a static contact problem at every instant: the spheres' surfaces
+deform as their modes' static response to the contact pressure, and the pressure is
+whatever keeps them from overlapping. This module solves that problem for two
+identical spheres pressed together head-on, with the same truncated mode set Ω_ωmax
+as the δ-collision models, and so gives what those models converge to at each ω_max
+without their dynamics, at a small fraction of their cost, and much further in ω_max.
+
+The contact pressure is represented by rings of total force P_j ≥ 0 at distances ρ_j
+from the line of centres (spaced at a quarter of the shortest surface wavelength,
+πR/(n_max + ½)/2). A ring at θ_j (sin θ_j = ρ_j/R) gives each m = 0 mode ν the
+generalised force −P_j φ_ν(θ_j), φ_ν = u_ν·ẑ the axial component of the mode's surface
+displacement (U Ȳ_n cos θ − V Ȳ_n' sin θ), and in the static limit the mode responds
+with q_ν = −Σ_j P_j φ_ν(θ_j)/(Mω_ν²). The surface then recedes at ring i by (C P)_i with
+
+    C_ij = Σ_ν φ_ν(θ_i) φ_ν(θ_j) / (M ω_ν²),
+
+the rigid motions being absent from the mode set, which is the free sphere's balance of
+the load by its inertia. At an approach δ of the centres (δ = 2R − |R₂ − R₁|) the gap
+at ring i is
+
+    g_i = 2(R − √(R² − ρ_i²)) − δ + 2 (C P)_i ≥ 0,     P_i ≥ 0,     P_i g_i = 0,
+
+the frictionless contact conditions; they are the optimality conditions of
+min ½ Pᵀ(2C)P + (g⁰ − δ)ᵀP over P ≥ 0, solved as a non-negative least-squares problem
+and checked. F(δ) = Σ P_i is
+the contact law, and the collision μδ̈ = −F(δ) (μ the reduced mass) gives the duration.
+
+Hertz (App. C) is the limit of this problem for a contact small against the sphere
+(a/R → 0), where the sphere's compliance becomes the half-space's; at finite a/R the
+finite sphere is stiffer (Hertz' half-space yields down to infinite depth), and the
+duration is shorter than Hertz' by a fraction that grows like a/R (``docs/hertz.md``).
+
+References
+----------
+.. [1] T. Aspelmeier, *Microscopic models of energy dissipation by internal degrees
+   of freedom in particle collisions*, Dissertation, Georg-August-Universität
+   Göttingen (2000), ch. 5.3, App. C.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from scipy.integrate import solve_ivp
+from scipy.interpolate import CubicSpline
+from scipy.linalg import solve_triangular
+from scipy.optimize import nnls
+
+from . import hertz
+from .axisymmetric import legendre_axis
+from .collision import _mode_set
+
+__all__ = ["compliance", "contact_duration", "contact_force"]
+
+#: Ring spacing as a fraction of half the shortest surface wavelength, πR/(n_max + ½).
+_RING_FRACTION = 0.5
+#: Rings out to this multiple of the Hertz contact radius at the largest overlap asked.
+_RING_REACH = 2.0
+
+
+def _axial_shapes(modes, theta):
+    """φ_ν(θ_j) = u_ν·ẑ on the surface: (modes, rings)."""
+    out = np.empty((len(modes), theta.size))
+    leg = np.empty((3, modes.n_max + 1))
+    for j, angle in enumerate(theta):
+        legendre_axis(modes.n_max, float(angle), leg)
+        out[:, j] = (modes.surface_radial * leg[0, modes.n] * math.cos(angle)
+                     - modes.surface_tangential * leg[1, modes.n] * math.sin(angle))  # fmt: skip
+    return out
+
+
+def compliance(omega_max, rho, *, sigma=1 / 3, radius=1.0, mass=1.0):
+    """C_ij: the axial recession of the surface at ring i per unit total force on ring j
+    (module docstring), from the m = 0 modes of Ω_ωmax of one sphere.
+
+    Parameters
+    ----------
+    omega_max : float
+        The mode set Ω_ωmax (units c_t/R of the thesis, (5.4)).
+    rho : array_like
+        Ring radii (distance from the line of centres), 0 ≤ ρ < R.
+    sigma, radius, mass : float
+        Poisson number, the sphere's radius and mass.
+    """
+    rho = np.asarray(rho, dtype=float)
+    if rho.ndim != 1 or np.any(rho < 0) or np.any(rho >= radius):
+        raise ValueError(f"rho must be a 1-d array in [0, radius) (got {rho!r})")
+    modes = _mode_set(float(omega_max), None, float(sigma), float(radius)).axisymmetric()
+    shapes = _axial_shapes(modes, np.arcsin(rho / radius))
+    return (shapes / (mass * modes.omega[:, None] ** 2)).T @ shapes
+
+
+def _rings(omega_max, reach, sigma, radius):
+    modes = _mode_set(float(omega_max), None, float(sigma), float(radius)).axisymmetric()
+    spacing = _RING_FRACTION * math.pi * radius / (modes.n_max + 0.5)
+    return np.arange(0.0, min(reach, 0.9 * radius) + spacing, spacing)
+
+
+def _solve(hessian, linear):
+    """min ½ PᵀHP + bᵀP over P ≥ 0, as the non-negative least squares problem
+    min ‖LᵀP + L⁻¹b‖ with H + ηI = LLᵀ (Lawson–Hanson, exact active set). Rings finer
+    than the modes resolve make H singular; η = 1e-10 of its largest diagonal, a contact
+    compliance 1e-10 of the sphere's, makes it definite. The contact conditions are
+    checked."""
+    ridge = 1e-10 * float(np.max(np.diag(hessian)))
+    lower = np.linalg.cholesky(hessian + ridge * np.eye(linear.size))
+    p, _ = nnls(lower.T, -solve_triangular(lower, linear, lower=True), maxiter=50 * linear.size)
+    gap = hessian @ p + linear
+    scale = np.abs(linear).max()
+    # no ring may pull, the gap may not close below zero, nor stay open where a ring
+    # pushes (to the ridge's effect)
+    if gap.min() < -1e-7 * scale or np.abs(p * gap).max() > 1e-7 * scale * max(p.max(), 1e-300):
+        raise RuntimeError("the contact problem did not converge")
+    return p
+
+
+def contact_force(delta, omega_max, *, sigma=1 / 3, radius=1.0, mass=1.0):
+    """F(δ) of two identical spheres pressed together by the approach δ, quasi-statically
+    with the m = 0 modes of Ω_ωmax (module docstring).
+
+    Parameters
+    ----------
+    delta : array_like
+        Approaches of the centres, > 0 (units of R).
+    omega_max : float
+        The mode set of both spheres.
+    sigma, radius, mass : float
+        Poisson number, radius and mass of each sphere (thesis units: 1/3, 1, 1).
+
+    Returns
+    -------
+    numpy.ndarray
+        The contact force at each δ (units of the thesis, (5.4)–(5.6)).
+    """
+    delta = np.atleast_1d(np.asarray(delta, dtype=float))
+    if np.any(~np.isfinite(delta)) or np.any(delta <= 0):
+        raise ValueError(f"delta must be finite and > 0 (got {delta!r})")
+    keys = dict(radii=(radius, radius), masses=(mass, mass), sigma=(sigma, sigma))
+    reach = _RING_REACH * float(hertz.contact_radius(delta.max(), radii=keys["radii"]))
+    rho = _rings(omega_max, reach, sigma, radius)
+    hessian = 2.0 * compliance(omega_max, rho, sigma=sigma, radius=radius, mass=mass)
+    profile = 2.0 * (radius - np.sqrt(radius * radius - rho * rho))
+    forces = np.empty(delta.size)
+    for k, d in enumerate(delta):
+        forces[k] = _solve(hessian, profile - d).sum()
+    return forces
+
+
+def contact_duration(v, omega_max, *, sigma=1 / 3, points=48):
+    """The duration of a head-on collision of two identical quiet unit spheres (thesis
+    units) at approach speed v, with the quasi-static contact law of Ω_ωmax.
+
+    F(δ) is computed at ``points`` overlaps up to 1.3 times Hertz' largest and
+    interpolated as a cubic spline of F/δ^{3/2}; μδ̈ = −F(δ) is integrated by DOP853
+    (μ = 1/2) from first touch to separation.
+    """
+    if not (math.isfinite(v) and v > 0):
+        raise ValueError(f"v must be finite and > 0 (got {v!r})")
+    top = 1.3 * float(hertz.max_overlap(v, sigma=(sigma, sigma)))
+    delta = np.linspace(0.0, top, int(points) + 1)[1:]
+    law = CubicSpline(delta, contact_force(delta, omega_max, sigma=sigma) / delta**1.5)
+    mu = 0.5
+
+    def rhs(_, y):
+        d = min(max(y[0], 0.0), top)
+        return [y[1], -float(law(d)) * d**1.5 / mu]
+
+    def apart(_, y):
+        return y[0]
+
+    apart.terminal, apart.direction = True, -1
+    scale = float(hertz.contact_duration(v, sigma=(sigma, sigma)))
+    sol = solve_ivp(rhs, (0.0, 10 * scale), [0.0, float(v)], method="DOP853", rtol=1e-10,
+                    atol=1e-14 * top, events=apart, first_step=1e-6 * scale,
+                    max_step=1e-3 * scale)  # fmt: skip
+    if not sol.t_events[0].size:
+        raise RuntimeError("the spheres did not separate")
+    if sol.y[0].max() > top:
+        raise RuntimeError("the overlap left the tabulated contact law")
+    return float(sol.t_events[0][0])
