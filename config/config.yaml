@@ -132,6 +132,12 @@ spheres:
     convergence: {model: axisymmetric, omega_max: [15, 20, 30, 40, 60], v: [0.02, 0.1], seeds: [1], initial_excitation: 1.0e-9}
     velocity_axisymmetric: {model: axisymmetric, omega_max: [40], v: [0.01, 0.02, 0.04, 0.08, 0.1, 0.16], seeds: [1], initial_excitation: 1.0e-9}
     regime:      {model: axisymmetric, omega_max: [5, 10, 15, 20, 30], v: [0.001, 0.003, 0.01, 0.03, 0.1], seeds: [1], initial_excitation: 1.0e-9}
+  # the quasi-static contact of the same m = 0 modes: what the delta-collision durations
+  # converge to; three or more omega_max for the extrapolation (40: 5 s, 150: 85 s,
+  # 200: 3 min for all six v)
+  quasi_static:
+    v: [0.005, 0.01, 0.02, 0.05, 0.1, 0.2]
+    omega_max: [40, 60, 100, 150]
   first_order:   # the first-order (Rayleigh) model: 20-50 ms a point once its mode set is built
     v: [0.005, 0.01, 0.02, 0.04, 0.08, 0.1, 0.16, 0.2]
     omega_max: [15, 20, 25, 40, 60]   # converged to 1e-3 from 20 on; the mode set of 100 takes 21 s

@@ -79,5 +79,6 @@ spheres:
     convergence: {model: axisymmetric, omega_max: [6, 8, 10], v: [0.02], seeds: [1]}
     velocity_axisymmetric: {model: axisymmetric, omega_max: [8], v: [0.02, 0.1], seeds: [1]}
     regime:      {model: axisymmetric, omega_max: [6, 10], v: [0.003, 0.03], seeds: [1], initial_excitation: 1.0e-9}
+  quasi_static: {v: [0.02, 0.1], omega_max: [8, 10, 12]}
   first_order: {v: [0.01, 0.1], omega_max: [6, 10], points: 501, stiffness: [1.0, 1.5], stiffness_omega_max: 6,
                 size_ratio: {v: 0.1, omega_max: 5.0, ratios: [1.0, 2.0, 3.0]}}

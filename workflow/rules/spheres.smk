@@ -151,11 +151,31 @@ rule spheres_first_order:
         "../scripts/spheres_first_order.py"
 
 
+rule spheres_quasi_static:
+    """The quasi-static contact of finite spheres: durations against omega_max and v,
+    and their limit omega_max -> infinity."""
+    output:
+        f"{RESULTS}/spheres/quasi_static.nc",
+    log:
+        f"{RESULTS}/logs/spheres_quasi_static.log",
+    params:
+        quasi_static=config["spheres"]["quasi_static"],
+        sigma=config["spheres"]["sigma"],
+    threads: 1
+    resources:
+        mem_mb=4000,
+        runtime=15,
+    script:
+        "../scripts/spheres_quasi_static.py"
+
+
 rule spheres_summary:
-    """Every point's scalars, the first-order grid, the thesis' numbers against ours."""
+    """Every point's scalars, the first-order grid, the quasi-static limit, the thesis'
+    numbers against ours."""
     input:
         points=sphere_point_files(),
         first_order=f"{RESULTS}/spheres/first_order.nc",
+        quasi_static=f"{RESULTS}/spheres/quasi_static.nc",
     output:
         f"{RESULTS}/spheres/summary.nc",
     log:

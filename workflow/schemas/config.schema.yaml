@@ -334,7 +334,7 @@ properties:
     type: object
     description: "Ch. 5: elastic spheres with Lamb's vibrational modes (restitution.spheres)."
     additionalProperties: false
-    required: [sigma, modes, fig_5_1, collisions, fig_5_6, fixed_step, sweeps, first_order]
+    required: [sigma, modes, fig_5_1, collisions, fig_5_6, fixed_step, sweeps, quasi_static, first_order]
     properties:
       sigma:
         type: number
@@ -416,6 +416,23 @@ properties:
           against accuracy), convergence and regime.
         required: [table_5_1, velocity, velocity_axisymmetric, impact, size_ratio, size_ratio_axisymmetric, models, convergence, regime]
         additionalProperties: {$ref: "#/$defs/sphere_sweep"}
+      quasi_static:
+        type: object
+        description: The quasi-static contact of finite spheres on a grid of v and omega_max (one job), and its limit omega_max -> infinity.
+        additionalProperties: false
+        required: [v, omega_max]
+        properties:
+          v:
+            type: array
+            minItems: 1
+            items: {type: number, exclusiveMinimum: 0, maximum: 0.5}
+            description: Approach speeds in units of c_t (the Hertz overlap must stay well inside the sphere).
+          omega_max:
+            type: array
+            minItems: 3
+            uniqueItems: true
+            items: {type: number, exclusiveMinimum: 0}
+            description: Mode sets; the extrapolation fits the three largest.
       first_order:
         type: object
         description: The first-order (Rayleigh) model on a grid of v and omega_max (one job).

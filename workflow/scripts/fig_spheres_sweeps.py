@@ -310,10 +310,26 @@ def bench_spheres_models(fig):
 
 def spheres_convergence(fig):
     ax1, ax2, ax3 = fig.subplots(1, 3)
+    static_v = SUMMARY.quasi_static_v.values
+    static_w = SUMMARY.quasi_static_omega_max.values
     for j, v in enumerate(sorted(set(SWEEP.v.values))):
         tau_h = float(hertz.contact_duration(v))
         delta_h = float(hertz.max_overlap(v))
         a_h = float(hertz.contact_radius(delta_h))
+        # the quasi-static contact of the same modes at this v, if it ran, and its limit
+        k = int(np.argmin(np.abs(static_v - v)))
+        limit = np.nan
+        if abs(static_v[k] - v) < 1e-12:
+            static = SUMMARY.quasi_static_deficit.isel(quasi_static_v=k).values
+            limit = float(SUMMARY.quasi_static_deficit_limit.isel(quasi_static_v=k))
+            ax1.loglog(static_w, static, f"C{j}--", lw=1.0,
+                       label=f"quasi-static, v = {v:g}")  # fmt: skip
+            if np.isfinite(limit):  # NaN: the mode sets do not determine a limit
+                ax1.axhline(limit, color=f"C{j}", lw=0.8, ls=":",
+                            label=f"its limit ω_max → ∞: {limit:.3f} = "
+                            f"{limit / a_h:.2f} a/R")  # fmt: skip
+                ax2.loglog(static_w * a_h, static - limit, f"C{j}--", lw=1.0,
+                           label=f"quasi-static, v = {v:g}")  # fmt: skip
         for model, marker in (("axisymmetric", "s"), ("full", "o")):
             rows = pick(model=model, v=v, seed=None, noise=None)
             if not rows.sizes["point"]:
@@ -326,19 +342,25 @@ def spheres_convergence(fig):
             name = f"{model}, v = {v:g}"
             ax1.loglog(w, dev, f"C{j}{marker}-", label=f"{name}: τ", **kw)
             ax1.loglog(w, dev_delta, f"C{j}{marker}:", label=f"{name}: δ_max", **kw)
-            ax2.semilogx(w * a_h, dev, f"C{j}{marker}-", label=name, **kw)
+            if np.isfinite(limit):
+                above = dev - limit
+                good = above > 0
+                ax2.loglog((w * a_h)[good], above[good], f"C{j}{marker}", label=name, **kw)
             ax3.semilogy(rows.contact_duration.values / tau_h, rows.dissipation.values,
                          f"C{j}{marker}", label=name, **kw)  # fmt: skip
         first = SUMMARY.sel(first_order_v=v, method="nearest")
         ax3.semilogy(first.first_order_stiffened_duration.values / tau_h,
                      first.first_order_stiffened_dissipation.values, f"C{j}:", lw=1.0,
                      label=f"first-order, k × Hertz' force, v = {v:g}")  # fmt: skip
-    finish_axes(ax1, "ω_max", "1 − τ/τ_Hertz (solid), 1 − δ_max/δ_Hertz (dotted)",
-                "duration and largest overlap against ω_max", fontsize=9)  # fmt: skip
-    finish_axes(ax2, "ω_max · a_Hertz / c_t", "1 − τ/τ_Hertz",
-                "against ω_max times the Hertz contact radius", fontsize=9)  # fmt: skip
-    finish_axes(ax3, "τ / τ_Hertz", "1 − ε²", "loss against duration", fontsize=9)
-    fig.suptitle("Convergence to Hertz with the number of modes", fontsize=10)
+    x = np.geomspace(1.0, 100.0, 20)
+    ax2.loglog(x, 0.2 / x, "k:", lw=0.8, label="0.2 / (ω_max a)")
+    finish_axes(ax1, "ω_max", "1 − τ/τ_Hertz (solid, dashed), 1 − δ_max/δ_Hertz (dotted)",
+                "duration and largest overlap against ω_max", fontsize=8)  # fmt: skip
+    finish_axes(ax2, "ω_max · a_Hertz / c_t", "1 − τ/τ_Hertz − its quasi-static limit",
+                "above the finite-sphere limit", fontsize=8)  # fmt: skip
+    finish_axes(ax3, "τ / τ_Hertz", "1 − ε²", "loss against duration", fontsize=8)
+    fig.suptitle("Convergence with the number of modes: to finite spheres, not to Hertz",
+                 fontsize=10)  # fmt: skip
 
 
 #: Hunter (1957), as quoted by K. L. Johnson, Contact Mechanics (1985), sec. 11.4: a

@@ -29,7 +29,9 @@ first = read_dataset(snakemake.input.first_order).rename(  # noqa: F821
      "ratio_half_space_dissipation": "first_order_ratio_half_space_dissipation",
      "sphere": "first_order_sphere",
      "hertz_overlap": "hertz_overlap_v"})  # fmt: skip
-out = xr.merge([summary, claims, first], combine_attrs="override")
+static = read_dataset(snakemake.input.quasi_static)  # noqa: F821
+static = static.rename({name: f"quasi_static_{name}" for name in static.variables})
+out = xr.merge([summary, claims, first, static], combine_attrs="override")
 out.attrs = {}
 write_dataset(out, snakemake.output[0], config=dict(snakemake.params.sweeps),  # noqa: F821
               seed=sorted({p.seed for p in points}), workflow_rule="spheres_summary")  # fmt: skip

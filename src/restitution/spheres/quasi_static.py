@@ -43,18 +43,20 @@ References
 from __future__ import annotations
 
 import math
+import time
 
 import numpy as np
+import xarray as xr
 from scipy.integrate import solve_ivp
 from scipy.interpolate import CubicSpline
 from scipy.linalg import solve_triangular
-from scipy.optimize import nnls
+from scipy.optimize import brentq, nnls
 
 from . import hertz
 from .axisymmetric import legendre_axis
 from .collision import _mode_set
 
-__all__ = ["compliance", "contact_duration", "contact_force"]
+__all__ = ["compliance", "contact_duration", "contact_force", "convergence", "extrapolate"]
 
 #: Ring spacing as a fraction of half the shortest surface wavelength, πR/(n_max + ½).
 _RING_FRACTION = 0.5
@@ -182,3 +184,88 @@ def contact_duration(v, omega_max, *, sigma=1 / 3, points=48):
     if sol.y[0].max() > top:
         raise RuntimeError("the overlap left the tabulated contact law")
     return float(sol.t_events[0][0])
+
+
+def extrapolate(omega_max, values):
+    """(c, A, p) of c + A ω_max^(−p) through the three largest ω_max.
+
+    Three points fix the three parameters: p from the ratio of the two differences, then
+    A and c. Where the values do not approach a limit like a power with 0.05 ≤ p ≤ 8
+    (not monotone, or a ratio no such power gives) the limit is not determined and all
+    three are NaN. Quote its spread against p = 1 as the uncertainty.
+    """
+    omega_max, values = np.asarray(omega_max, dtype=float), np.asarray(values, dtype=float)
+    if omega_max.size < 3 or omega_max.shape != values.shape:
+        raise ValueError("extrapolate needs three or more (omega_max, value) pairs")
+    order = np.argsort(omega_max)[-3:]
+    (w1, w2, w3), (d1, d2, d3) = omega_max[order], values[order]
+    nothing = (math.nan, math.nan, math.nan)
+    if (d1 - d2) * (d2 - d3) <= 0:
+        return nothing
+    target = (d1 - d2) / (d2 - d3)
+
+    def ratio(p):
+        return (w1**-p - w2**-p) / (w2**-p - w3**-p) - target
+
+    lo, hi = 0.05, 8.0
+    if ratio(lo) * ratio(hi) > 0:
+        return nothing
+    p = brentq(ratio, lo, hi, xtol=1e-14)
+    a = (d1 - d2) / (w1**-p - w2**-p)
+    return float(d3 - a * w3**-p), float(a), float(p)
+
+
+def convergence(v, omega_max, *, sigma=1 / 3, log=None):
+    """The quasi-static durations on a grid of approach speeds and mode sets, their
+    deficit 1 − τ/τ_Hertz, and its limit ω_max → ∞ by :func:`extrapolate` (with p
+    free and with p = 1 through the two largest), against the Hertz contact radius.
+
+    Returns
+    -------
+    xarray.Dataset
+        Over (``omega_max``, ``v``): ``contact_duration``, ``deficit``, ``wall_time``;
+        over ``v``: ``deficit_limit``, ``deficit_exponent``, ``deficit_limit_p1``,
+        ``hertz_contact_radius``, ``hertz_contact_duration``.
+    """
+    omega = np.sort(np.asarray(omega_max, dtype=float))
+    speeds = np.asarray(v, dtype=float)
+    keys = dict(sigma=(sigma, sigma))
+    tau = np.empty((omega.size, speeds.size))
+    wall = np.empty_like(tau)
+    for i, w in enumerate(omega):
+        for j, speed in enumerate(speeds):
+            start = time.perf_counter()
+            tau[i, j] = contact_duration(float(speed), float(w), sigma=sigma)
+            wall[i, j] = time.perf_counter() - start
+        if log is not None:
+            log(f"omega_max {w:g}: durations {np.round(tau[i], 4)} ({wall[i].sum():.0f} s)")
+    hertz_tau = hertz.contact_duration(speeds, **keys)
+    deficit = 1 - tau / hertz_tau[None, :]
+    fits = np.array([extrapolate(omega, deficit[:, j]) for j in range(speeds.size)])
+    # p = 1 through the two largest: the other end of the extrapolation's spread
+    w1, w2 = omega[-2], omega[-1]
+    p1 = deficit[-1] - (deficit[-2] - deficit[-1]) * (1 / w2) / (1 / w1 - 1 / w2)
+    radius = hertz.contact_radius(hertz.max_overlap(speeds, **keys))
+    one = {"units": "1"}
+    return xr.Dataset(
+        {
+            "contact_duration": (("omega_max", "v"), tau, {"long_name": "quasi-static "
+                                 "contact duration", "units": "R/c_t"}),
+            "deficit": (("omega_max", "v"), deficit, one | {"long_name":
+                        "1 - tau / tau_Hertz"}),
+            "wall_time": (("omega_max", "v"), wall, {"long_name": "wall time of one "
+                          "duration (the first of a mode set builds it)", "units": "s"}),
+            "deficit_limit": ("v", fits[:, 0], one | {"long_name": "c of c + A "
+                              "omega_max^-p through the three largest omega_max"}),
+            "deficit_exponent": ("v", fits[:, 2], one | {"long_name": "p of that fit"}),
+            "deficit_limit_p1": ("v", p1, one | {"long_name": "the limit with p = 1 "
+                                 "through the two largest omega_max"}),
+            "hertz_contact_radius": ("v", radius, {"long_name": "Hertz contact radius at "
+                                     "the largest overlap", "units": "R"}),
+            "hertz_contact_duration": ("v", hertz_tau, {"long_name": "(C.5)",
+                                                        "units": "R/c_t"}),
+        },
+        coords={"omega_max": ("omega_max", omega, {"long_name": "largest mode frequency",
+                                                   "units": "c_t / R"}),
+                "v": ("v", speeds, {"long_name": "approach speed", "units": "c_t"})},
+    )  # fmt: skip
