@@ -299,12 +299,22 @@ def bench_spheres_models(fig):
             if target == "epsilon":
                 ax.loglog(wall.values, abs(np.sqrt(1 - first.values) - ref) + 1e-7, f"C{j}^",
                           ms=6, label=f"first-order, v = {v:g}")  # fmt: skip
+            static_v = SUMMARY.quasi_static_v.values
+            k = int(np.argmin(np.abs(static_v - v)))
+            if target == "duration" and abs(static_v[k] - v) < 1e-12:
+                static = SUMMARY.isel(quasi_static_v=k)
+                ax.loglog(static.quasi_static_wall_time.values, static.quasi_static_deficit.values,
+                          f"C{j}D", ms=5, label=f"quasi-static (no ε), v = {v:g}")  # fmt: skip
+                limit = float(static.quasi_static_deficit_limit)
+                if np.isfinite(limit):
+                    ax.axhline(limit, color=f"C{j}", lw=0.8, ls=":",
+                               label=f"finite spheres' limit, v = {v:g}")  # fmt: skip
         what = ("|τ/τ_Hertz − 1|" if target == "duration" else
                 "|ε − ε(axisymmetric, largest ω_max)|")  # fmt: skip
         finish_axes(ax, "wall time per collision (s)", what,
                     "duration against Hertz" if target == "duration" else
                     "ε against the converged value", fontsize=9)  # fmt: skip
-    fig.suptitle("Cost against accuracy of the three sphere models (each point one ω_max)",
+    fig.suptitle("Cost against accuracy of the sphere models (each point one ω_max)",
                  fontsize=10)  # fmt: skip
 
 
