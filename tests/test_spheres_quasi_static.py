@@ -58,6 +58,20 @@ def test_the_quasi_static_contact_explains_the_delta_collision_duration(v, slack
     assert abs(dynamic / static - 1) < slack < 0.2 * deficit
 
 
+def test_the_quasi_static_pulse_leaves_more_than_hertz_pulse():
+    """At Ω₄₀ the finite spheres' pulse (10 % shorter than Hertz') leaves 2.5–4 times the
+    first-order energy of Hertz' pulse at v = 0.02 and 0.1 (measured 2.6 and 3.5), and
+    the overlap table is fine enough: 96 against 192 overlaps agree to 5 %."""
+    from restitution.spheres import first_order
+
+    for v in (0.02, 0.1):
+        fine = quasi_static.vibrational_energy(v, 40.0)
+        coarse = quasi_static.vibrational_energy(v, 40.0, points=96)
+        assert coarse == pytest.approx(fine, rel=0.05)
+        hertz_pulse = float(first_order.vibrational_energy(v, 40.0).sum())
+        assert 2.5 < fine / hertz_pulse < 4.0
+
+
 def test_the_extrapolation_recovers_a_power_law_approach():
     """c + Aω^(−p) through three points is recovered exactly; values that do not approach
     a limit (not monotone, or flattening like no power ≥ 0.05) give NaN."""
@@ -75,3 +89,5 @@ def test_bad_input_is_refused():
         quasi_static.compliance(20.0, np.array([1.2]))
     with pytest.raises(ValueError, match="v must"):
         quasi_static.contact_duration(-0.1, 20.0)
+    with pytest.raises(ValueError, match="v must"):
+        quasi_static.vibrational_energy(float("nan"), 20.0)

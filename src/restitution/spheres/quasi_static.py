@@ -56,7 +56,14 @@ from . import hertz
 from .axisymmetric import legendre_axis
 from .collision import _mode_set
 
-__all__ = ["compliance", "contact_duration", "contact_force", "convergence", "extrapolate"]
+__all__ = [
+    "compliance",
+    "contact_duration",
+    "contact_force",
+    "convergence",
+    "extrapolate",
+    "vibrational_energy",
+]
 
 #: Ring spacing as a fraction of half the shortest surface wavelength, πR/(n_max + ½).
 _RING_FRACTION = 0.5
@@ -120,6 +127,22 @@ def _solve(hessian, linear):
     return p
 
 
+def _ring_forces(delta, omega_max, sigma, radius, mass):
+    """The ring forces P (len(delta), rings) at each approach, with the modes and their
+    axial surface shapes φ_ν at the rings (modes, rings)."""
+    delta = np.atleast_1d(np.asarray(delta, dtype=float))
+    if np.any(~np.isfinite(delta)) or np.any(delta <= 0):
+        raise ValueError(f"delta must be finite and > 0 (got {delta!r})")
+    reach = _RING_REACH * float(hertz.contact_radius(delta.max(), radii=(radius, radius)))
+    rho = _rings(omega_max, reach, sigma, radius)
+    modes = _mode_set(float(omega_max), None, float(sigma), float(radius)).axisymmetric()
+    shapes = _axial_shapes(modes, np.arcsin(rho / radius))
+    hessian = 2.0 * (shapes / (mass * modes.omega[:, None] ** 2)).T @ shapes
+    profile = 2.0 * (radius - np.sqrt(radius * radius - rho * rho))
+    forces = np.array([_solve(hessian, profile - d) for d in delta])
+    return modes, shapes, forces
+
+
 def contact_force(delta, omega_max, *, sigma=1 / 3, radius=1.0, mass=1.0):
     """F(δ) of two identical spheres pressed together by the approach δ, quasi-statically
     with the m = 0 modes of Ω_ωmax (module docstring).
@@ -138,33 +161,11 @@ def contact_force(delta, omega_max, *, sigma=1 / 3, radius=1.0, mass=1.0):
     numpy.ndarray
         The contact force at each δ (units of the thesis, (5.4)–(5.6)).
     """
-    delta = np.atleast_1d(np.asarray(delta, dtype=float))
-    if np.any(~np.isfinite(delta)) or np.any(delta <= 0):
-        raise ValueError(f"delta must be finite and > 0 (got {delta!r})")
-    keys = dict(radii=(radius, radius), masses=(mass, mass), sigma=(sigma, sigma))
-    reach = _RING_REACH * float(hertz.contact_radius(delta.max(), radii=keys["radii"]))
-    rho = _rings(omega_max, reach, sigma, radius)
-    hessian = 2.0 * compliance(omega_max, rho, sigma=sigma, radius=radius, mass=mass)
-    profile = 2.0 * (radius - np.sqrt(radius * radius - rho * rho))
-    forces = np.empty(delta.size)
-    for k, d in enumerate(delta):
-        forces[k] = _solve(hessian, profile - d).sum()
-    return forces
+    return _ring_forces(delta, omega_max, sigma, radius, mass)[2].sum(axis=1)
 
 
-def contact_duration(v, omega_max, *, sigma=1 / 3, points=48):
-    """The duration of a head-on collision of two identical quiet unit spheres (thesis
-    units) at approach speed v, with the quasi-static contact law of Ω_ωmax.
-
-    F(δ) is computed at ``points`` overlaps up to 1.3 times Hertz' largest and
-    interpolated as a cubic spline of F/δ^{3/2}; μδ̈ = −F(δ) is integrated by DOP853
-    (μ = 1/2) from first touch to separation.
-    """
-    if not (math.isfinite(v) and v > 0):
-        raise ValueError(f"v must be finite and > 0 (got {v!r})")
-    top = 1.3 * float(hertz.max_overlap(v, sigma=(sigma, sigma)))
-    delta = np.linspace(0.0, top, int(points) + 1)[1:]
-    law = CubicSpline(delta, contact_force(delta, omega_max, sigma=sigma) / delta**1.5)
+def _collision(v, law, top, sigma):
+    """μδ̈ = −F(δ) (μ = 1/2) from first touch to separation, F = law(δ) δ^{3/2}."""
     mu = 0.5
 
     def rhs(_, y):
@@ -178,12 +179,67 @@ def contact_duration(v, omega_max, *, sigma=1 / 3, points=48):
     scale = float(hertz.contact_duration(v, sigma=(sigma, sigma)))
     sol = solve_ivp(rhs, (0.0, 10 * scale), [0.0, float(v)], method="DOP853", rtol=1e-10,
                     atol=1e-14 * top, events=apart, first_step=1e-6 * scale,
-                    max_step=1e-3 * scale)  # fmt: skip
+                    max_step=1e-3 * scale, dense_output=True)  # fmt: skip
     if not sol.t_events[0].size:
         raise RuntimeError("the spheres did not separate")
     if sol.y[0].max() > top:
         raise RuntimeError("the overlap left the tabulated contact law")
-    return float(sol.t_events[0][0])
+    return sol
+
+
+def _check_speed(v):
+    if not (math.isfinite(v) and v > 0):
+        raise ValueError(f"v must be finite and > 0 (got {v!r})")
+
+
+def contact_duration(v, omega_max, *, sigma=1 / 3, points=48):
+    """The duration of a head-on collision of two identical quiet unit spheres (thesis
+    units) at approach speed v, with the quasi-static contact law of Ω_ωmax.
+
+    F(δ) is computed at ``points`` overlaps up to 1.3 times Hertz' largest and
+    interpolated as a cubic spline of F/δ^{3/2}; μδ̈ = −F(δ) is integrated by DOP853
+    (μ = 1/2) from first touch to separation.
+    """
+    _check_speed(v)
+    top = 1.3 * float(hertz.max_overlap(v, sigma=(sigma, sigma)))
+    delta = np.linspace(0.0, top, int(points) + 1)[1:]
+    law = CubicSpline(delta, contact_force(delta, omega_max, sigma=sigma) / delta**1.5)
+    return float(_collision(v, law, top, sigma).t_events[0][0])
+
+
+def vibrational_energy(v, omega_max, *, sigma=1 / 3, points=192, steps=4001):
+    """1 − ε² of the quasi-static collision to first order: the energy its pulse leaves in
+    the modes of both (identical, quiet, unit) spheres, over μv²/2.
+
+    As in :mod:`.first_order`, but with this module's contact in place of Hertz': the
+    pulse δ(t) of :func:`contact_duration`, and each mode driven by the ring forces
+    themselves, Q_ν(t) = −Σ_j P_j(δ(t)) φ_ν(θ_j) (interpolated linearly in δ between
+    ``points`` overlaps spaced quadratically from 0), keeping |∫Q_ν e^{iω_ν t} dt|²/(2M)
+    on ``steps`` equal steps. It neglects the back-reaction of the vibrations on the
+    pulse, as the first-order model does. The overlap table converges like 1/points:
+    192 is 2 % low at Ω₆₀ and v = 0.02, 0.5 % at v = 0.1.
+    """
+    from .first_order import _fourier  # the piecewise-linear Fourier integral
+
+    _check_speed(v)
+    top = 1.3 * float(hertz.max_overlap(v, sigma=(sigma, sigma)))
+    # overlaps spaced quadratically: δ ≈ vt at first touch, when the finest modes are
+    # driven hardest, and Q_ν ∝ δ^{3/2} bends most
+    delta = top * (np.arange(1, int(points) + 1) / int(points)) ** 2
+    modes, shapes, rings = _ring_forces(delta, omega_max, sigma, 1.0, 1.0)
+    law = CubicSpline(delta, rings.sum(axis=1) / delta**1.5)
+    sol = _collision(v, law, top, sigma)
+    times = np.linspace(0.0, sol.t_events[0][0], int(steps))
+    overlap = np.clip(sol.sol(times)[0], 0.0, top)
+    # Q_ν at the tabulated overlaps (0 at δ = 0), then at δ(t)
+    table = np.concatenate([np.zeros((len(modes), 1)), -shapes @ rings.T], axis=1)
+    grid = np.concatenate([[0.0], delta])
+    position = np.interp(overlap, grid, np.arange(grid.size))
+    low = np.minimum(position.astype(np.int64), grid.size - 2)
+    frac = position - low
+    q = table[:, low] * (1 - frac) + table[:, low + 1] * frac
+    kept = 0.5 * np.abs(_fourier(q, times, modes.omega)) ** 2  # M = 1
+    return float(2.0 * kept.sum() / (0.5 * 0.5 * v * v))  # both spheres, μ = 1/2
 
 
 def extrapolate(omega_max, values):
@@ -216,14 +272,15 @@ def extrapolate(omega_max, values):
 
 
 def convergence(v, omega_max, *, sigma=1 / 3, log=None):
-    """The quasi-static durations on a grid of approach speeds and mode sets, their
-    deficit 1 − τ/τ_Hertz, and its limit ω_max → ∞ by :func:`extrapolate` (with p
+    """The quasi-static durations and first-order losses on a grid of approach speeds and
+    mode sets, the durations' deficit 1 − τ/τ_Hertz, and its limit ω_max → ∞ by :func:`extrapolate` (with p
     free and with p = 1 through the two largest), against the Hertz contact radius.
 
     Returns
     -------
     xarray.Dataset
-        Over (``omega_max``, ``v``): ``contact_duration``, ``deficit``, ``wall_time``;
+        Over (``omega_max``, ``v``): ``contact_duration``, ``deficit``, ``wall_time``,
+        ``dissipation`` (:func:`vibrational_energy`) and ``dissipation_wall_time``;
         over ``v``: ``deficit_limit``, ``deficit_exponent``, ``deficit_limit_p1``,
         ``hertz_contact_radius``, ``hertz_contact_duration``.
     """
@@ -231,14 +288,19 @@ def convergence(v, omega_max, *, sigma=1 / 3, log=None):
     speeds = np.asarray(v, dtype=float)
     keys = dict(sigma=(sigma, sigma))
     tau = np.empty((omega.size, speeds.size))
+    loss = np.empty_like(tau)
     wall = np.empty_like(tau)
+    loss_wall = np.empty_like(tau)
     for i, w in enumerate(omega):
         for j, speed in enumerate(speeds):
             start = time.perf_counter()
             tau[i, j] = contact_duration(float(speed), float(w), sigma=sigma)
             wall[i, j] = time.perf_counter() - start
+            loss[i, j] = vibrational_energy(float(speed), float(w), sigma=sigma)
+            loss_wall[i, j] = time.perf_counter() - start - wall[i, j]
         if log is not None:
-            log(f"omega_max {w:g}: durations {np.round(tau[i], 4)} ({wall[i].sum():.0f} s)")
+            log(f"omega_max {w:g}: durations {np.round(tau[i], 4)}, 1 - eps^2 "
+                f"{np.round(loss[i], 5)} ({wall[i].sum() + loss_wall[i].sum():.0f} s)")
     hertz_tau = hertz.contact_duration(speeds, **keys)
     deficit = 1 - tau / hertz_tau[None, :]
     fits = np.array([extrapolate(omega, deficit[:, j]) for j in range(speeds.size)])
@@ -255,6 +317,10 @@ def convergence(v, omega_max, *, sigma=1 / 3, log=None):
                         "1 - tau / tau_Hertz"}),
             "wall_time": (("omega_max", "v"), wall, {"long_name": "wall time of one "
                           "duration (the first of a mode set builds it)", "units": "s"}),
+            "dissipation": (("omega_max", "v"), loss, one | {"long_name": "1 - eps^2 to "
+                            "first order in the quasi-static pulse"}),
+            "dissipation_wall_time": (("omega_max", "v"), loss_wall, {"long_name": "wall "
+                                      "time of one 1 - eps^2", "units": "s"}),
             "deficit_limit": ("v", fits[:, 0], one | {"long_name": "c of c + A "
                               "omega_max^-p through the three largest omega_max"}),
             "deficit_exponent": ("v", fits[:, 2], one | {"long_name": "p of that fit"}),
