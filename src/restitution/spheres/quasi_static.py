@@ -273,8 +273,9 @@ def extrapolate(omega_max, values):
 
 def convergence(v, omega_max, *, sigma=1 / 3, log=None):
     """The quasi-static durations and first-order losses on a grid of approach speeds and
-    mode sets, the durations' deficit 1 − τ/τ_Hertz, and its limit ω_max → ∞ by :func:`extrapolate` (with p
-    free and with p = 1 through the two largest), against the Hertz contact radius.
+    mode sets, the durations' deficit 1 − τ/τ_Hertz, and its limit ω_max → ∞ by
+    :func:`extrapolate` (with p free and with p = 1 through the two largest), against
+    the Hertz contact radius.
 
     Returns
     -------
