@@ -300,8 +300,10 @@ def convergence(v, omega_max, *, sigma=1 / 3, log=None):
             loss[i, j] = vibrational_energy(float(speed), float(w), sigma=sigma)
             loss_wall[i, j] = time.perf_counter() - start - wall[i, j]
         if log is not None:
-            log(f"omega_max {w:g}: durations {np.round(tau[i], 4)}, 1 - eps^2 "
-                f"{np.round(loss[i], 5)} ({wall[i].sum() + loss_wall[i].sum():.0f} s)")
+            log(
+                f"omega_max {w:g}: durations {np.round(tau[i], 4)}, 1 - eps^2 "
+                f"{np.round(loss[i], 5)} ({wall[i].sum() + loss_wall[i].sum():.0f} s)"
+            )
     hertz_tau = hertz.contact_duration(speeds, **keys)
     deficit = 1 - tau / hertz_tau[None, :]
     fits = np.array([extrapolate(omega, deficit[:, j]) for j in range(speeds.size)])
