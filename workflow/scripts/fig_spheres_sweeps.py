@@ -334,6 +334,10 @@ def spheres_convergence(fig):
             limit = float(SUMMARY.quasi_static_deficit_limit.isel(quasi_static_v=k))
             ax1.loglog(static_w, static, f"C{j}--", lw=1.0,
                        label=f"quasi-static, v = {v:g}")  # fmt: skip
+            row = SUMMARY.isel(quasi_static_v=k)
+            ax3.semilogy(row.quasi_static_contact_duration.values / tau_h,
+                         row.quasi_static_dissipation.values, f"C{j}D--", ms=4, lw=0.8,
+                         label=f"first order in the quasi-static pulse, v = {v:g}")  # fmt: skip
             if np.isfinite(limit):  # NaN: the mode sets do not determine a limit
                 ax1.axhline(limit, color=f"C{j}", lw=0.8, ls=":",
                             label=f"its limit ω_max → ∞: {limit:.3f} = "
