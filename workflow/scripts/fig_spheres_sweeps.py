@@ -301,10 +301,15 @@ def bench_spheres_models(fig):
                           ms=6, label=f"first-order, v = {v:g}")  # fmt: skip
             static_v = SUMMARY.quasi_static_v.values
             k = int(np.argmin(np.abs(static_v - v)))
+            if target == "epsilon" and abs(static_v[k] - v) < 1e-12:
+                static = SUMMARY.isel(quasi_static_v=k)
+                err = abs(np.sqrt(1 - static.quasi_static_dissipation.values) - ref)
+                ax.loglog(static.quasi_static_dissipation_wall_time.values, err + 1e-7,
+                          f"C{j}D", ms=5, label=f"quasi-static, first order, v = {v:g}")  # fmt: skip
             if target == "duration" and abs(static_v[k] - v) < 1e-12:
                 static = SUMMARY.isel(quasi_static_v=k)
                 ax.loglog(static.quasi_static_wall_time.values, static.quasi_static_deficit.values,
-                          f"C{j}D", ms=5, label=f"quasi-static (no ε), v = {v:g}")  # fmt: skip
+                          f"C{j}D", ms=5, label=f"quasi-static, v = {v:g}")  # fmt: skip
                 limit = float(static.quasi_static_deficit_limit)
                 if np.isfinite(limit):
                     ax.axhline(limit, color=f"C{j}", lw=0.8, ls=":",
