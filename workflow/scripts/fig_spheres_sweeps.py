@@ -305,7 +305,7 @@ def bench_spheres_models(fig):
                 static = SUMMARY.isel(quasi_static_v=k)
                 err = abs(np.sqrt(1 - static.quasi_static_dissipation.values) - ref)
                 ax.loglog(static.quasi_static_dissipation_wall_time.values, err + 1e-7,
-                          f"C{j}D", ms=5, label=f"quasi-static, first order, v = {v:g}")  # fmt: skip
+                          f"C{j}D", ms=5, label=f"quasi-static, 1st order, v = {v:g}")  # fmt: skip
             if target == "duration" and abs(static_v[k] - v) < 1e-12:
                 static = SUMMARY.isel(quasi_static_v=k)
                 ax.loglog(static.quasi_static_wall_time.values, static.quasi_static_deficit.values,
