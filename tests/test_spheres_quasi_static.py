@@ -74,12 +74,13 @@ def test_the_quasi_static_pulse_leaves_more_than_hertz_pulse():
 
 def test_the_extrapolation_recovers_a_power_law_approach():
     """c + Aω^(−p) through three points is recovered exactly; values that do not approach
-    a limit (not monotone, or flattening like no power ≥ 0.05) give NaN."""
+    a limit (not monotone, or flattening like no power ≥ 1/4) give NaN."""
     w = np.array([40.0, 60.0, 100.0, 150.0])
     c, a, p = quasi_static.extrapolate(w, 0.06 + 3.0 * w**-1.3)
     assert (c, a, p) == pytest.approx((0.06, 3.0, 1.3), rel=1e-9)
     assert np.isnan(quasi_static.extrapolate(w, np.array([0.1, 0.08, 0.09, 0.07]))[0])
     assert np.isnan(quasi_static.extrapolate(w, 1.0 - 0.001 * w)[0])
+    assert np.isnan(quasi_static.extrapolate(w, 0.05 + 0.5 * w**-0.1)[0])
 
 
 def test_bad_input_is_refused():

@@ -246,9 +246,10 @@ def extrapolate(omega_max, values):
     """(c, A, p) of c + A ω_max^(−p) through the three largest ω_max.
 
     Three points fix the three parameters: p from the ratio of the two differences, then
-    A and c. Where the values do not approach a limit like a power with 0.05 ≤ p ≤ 8
-    (not monotone, or a ratio no such power gives) the limit is not determined and all
-    three are NaN. Quote its spread against p = 1 as the uncertainty.
+    A and c. Where the values do not approach a limit like a power with 0.25 ≤ p ≤ 8
+    (not monotone, or a ratio no such power gives: an approach slower than ω^{−1/4}
+    puts c far outside the data) the limit is not determined and all three are NaN.
+    Quote its spread against p = 1 as the uncertainty.
     """
     omega_max, values = np.asarray(omega_max, dtype=float), np.asarray(values, dtype=float)
     if omega_max.size < 3 or omega_max.shape != values.shape:
@@ -263,7 +264,7 @@ def extrapolate(omega_max, values):
     def ratio(p):
         return (w1**-p - w2**-p) / (w2**-p - w3**-p) - target
 
-    lo, hi = 0.05, 8.0
+    lo, hi = 0.25, 8.0
     if ratio(lo) * ratio(hi) > 0:
         return nothing
     p = brentq(ratio, lo, hi, xtol=1e-14)
