@@ -25,13 +25,14 @@ at ring i is
 
 the frictionless contact conditions; they are the optimality conditions of
 min ½ Pᵀ(2C)P + (g⁰ − δ)ᵀP over P ≥ 0, solved as a non-negative least-squares problem
-and checked. F(δ) = Σ P_i is
-the contact law, and the collision μδ̈ = −F(δ) (μ the reduced mass) gives the duration.
+and checked. F(δ) = Σ P_i is the contact law, and the collision μδ̈ = −F(δ) (μ the
+reduced mass) gives the duration; the ring forces along that pulse drive the modes for
+the loss to first order (:func:`vibrational_energy`).
 
 Hertz (App. C) is the limit of this problem for a contact small against the sphere
 (a/R → 0), where the sphere's compliance becomes the half-space's; at finite a/R the
 finite sphere is stiffer (Hertz' half-space yields down to infinite depth), and the
-duration is shorter than Hertz' by a fraction that grows like a/R (``docs/hertz.md``).
+duration is shorter than Hertz' by about 0.37 a/R (``docs/hertz.md``).
 
 References
 ----------
