@@ -112,21 +112,21 @@ def _disc_couplings(modes, contact_radius):
 
 
 @numba.njit(cache=True, nogil=True)
-def _pulse_amplitudes(table, low, frac, force, dt, omega, a0, a1, out):
+def _pulse_amplitudes(table, low, frac, scale, dt, omega, a0, a1, out):
     """∫ Q_ν(t) e^{iω_ν t} dt for every mode on equal steps dt from t = 0, with
-    Q_ν = −F(t) w_ν(a(t)) and w_ν interpolated in the table: the piecewise linear
-    integral of :func:`_fourier`, with e^{iω t_j} by the recurrence e^{iω dt} (no array
-    of exponentials; the recurrence loses ~1e-13 over 10⁴ steps)."""
-    n_t = force.shape[0]
+    Q_ν(t_j) = scale_j · (row ν of ``table`` interpolated between columns low_j and
+    low_j + 1): the piecewise linear integral of :func:`_fourier`, with e^{iω t_j} by the
+    recurrence e^{iω dt} (no array of exponentials; the recurrence loses ~1e-13 over
+    10⁴ steps)."""
+    n_t = scale.shape[0]
     for i in range(table.shape[0]):
         step = complex(math.cos(omega[i] * dt), math.sin(omega[i] * dt))
         phase = 1.0 + 0.0j
-        w = table[i, low[0]] * (1.0 - frac[0]) + table[i, low[0] + 1] * frac[0]
-        q = -force[0] * w
+        q = scale[0] * (table[i, low[0]] * (1.0 - frac[0]) + table[i, low[0] + 1] * frac[0])
         value, slope = 0.0j, 0.0j
-        for j in range(n_t - 1):
-            w = table[i, low[j + 1]] * (1.0 - frac[j + 1]) + table[i, low[j + 1] + 1] * frac[j + 1]
-            q_next = -force[j + 1] * w
+        for j in range(1, n_t):
+            w = table[i, low[j]] * (1.0 - frac[j]) + table[i, low[j] + 1] * frac[j]
+            q_next = scale[j] * w
             value += phase * q
             slope += phase * (q_next - q)
             phase *= step
@@ -134,28 +134,35 @@ def _pulse_amplitudes(table, low, frac, force, dt, omega, a0, a1, out):
         out[i] = a0[i] * value + a1[i] * slope
 
 
+def _table_amplitudes(table, position, scale, dt, omega):
+    """∫ Q_ν(t) e^{iω_ν t} dt on equal steps dt from t = 0, Q_ν(t_j) = scale_j times row
+    ν of ``table`` at the fractional column ``position_j`` (linear between columns)."""
+    low = np.minimum(position.astype(np.int64), table.shape[1] - 2)
+    frac = position - low
+    omega = np.ascontiguousarray(omega, dtype=float)
+    a0, a1 = _panel_weights(omega * dt, dt)
+    out = np.empty(omega.size, dtype=complex)
+    _pulse_amplitudes(np.ascontiguousarray(table, dtype=float), low, frac,
+                      np.ascontiguousarray(scale, dtype=float), dt, omega, a0, a1, out)  # fmt: skip
+    return out
+
+
 def _sphere_energy(omega_max, sigma, radius, mass, times, force, a):
     """Energy E_ν each mode of one sphere (radius, mass) keeps from the pulse F(t) on
     the disc a(t) (a point force where a = 0 throughout); returns the axisymmetric
     modes and E_ν."""
     modes = _mode_set(float(omega_max), None, float(sigma), float(radius)).axisymmetric()
-    # w_ν is smooth in a: tabulated on _RADII radii and interpolated linearly in a²
-    # (∝ δ, the variable in which it is closest to linear)
     top = float(a.max())
-    table_a = np.sqrt(np.linspace(0.0, 1.0, _RADII)) * top
-    table = _disc_couplings(modes, table_a)
     if top > 0:
+        # w_ν is smooth in a: tabulated on _RADII radii and interpolated linearly in a²
+        # (∝ δ, the variable in which it is closest to linear)
+        table_a = np.sqrt(np.linspace(0.0, 1.0, _RADII)) * top
         position = np.interp(a * a, table_a * table_a, np.arange(_RADII))
-    else:
-        position = np.zeros_like(a)
-    low = np.minimum(position.astype(np.int64), _RADII - 2)
-    frac = position - low
-    dt = float(times[1] - times[0])
-    a0, a1 = _panel_weights(modes.omega * dt, dt)
-    amplitude = np.empty(len(modes), dtype=complex)
-    force = np.ascontiguousarray(force, dtype=float)
-    omega = np.ascontiguousarray(modes.omega, dtype=float)
-    _pulse_amplitudes(table, low, frac, force, dt, omega, a0, a1, amplitude)
+    else:  # a point force: the pole's value throughout
+        table_a, position = np.zeros(2), np.zeros_like(a)
+    table = _disc_couplings(modes, table_a)
+    amplitude = _table_amplitudes(table, position, -force, float(times[1] - times[0]),
+                                  modes.omega)  # Q_ν = −F w_ν  # fmt: skip
     return modes, 0.5 * np.abs(amplitude) ** 2 / mass  # |∫Q e^{iωt} dt|²/(2M)
 
 
@@ -283,7 +290,8 @@ def _panel_weights(x, h):
 
 def _fourier(values, times, omega):
     """∫ f(t) e^{iωt} dt of each row of ``values`` (one ω per row), f piecewise linear
-    between the times: exact per panel, so no condition on ω dt."""
+    between the times: exact per panel, so no condition on ω dt. The plain numpy
+    reference of :func:`_pulse_amplitudes` (tests), and for unequal steps."""
     h = np.diff(times)
     w = np.asarray(omega, dtype=float)[:, None]
     f0, df = values[:, :-1], np.diff(values, axis=1)

@@ -56,6 +56,7 @@ from scipy.optimize import brentq, nnls
 from . import hertz
 from .axisymmetric import legendre_axis
 from .collision import _mode_set
+from .first_order import _table_amplitudes
 
 __all__ = [
     "compliance",
@@ -220,8 +221,6 @@ def vibrational_energy(v, omega_max, *, sigma=1 / 3, points=192, steps=4001):
     pulse, as the first-order model does. The overlap table converges like 1/points:
     192 is 2 % low at Ω₆₀ and v = 0.02, 0.5 % at v = 0.1.
     """
-    from .first_order import _fourier  # the piecewise-linear Fourier integral
-
     _check_speed(v)
     top = 1.3 * float(hertz.max_overlap(v, sigma=(sigma, sigma)))
     # overlaps spaced quadratically: δ ≈ vt at first touch, when the finest modes are
@@ -236,10 +235,9 @@ def vibrational_energy(v, omega_max, *, sigma=1 / 3, points=192, steps=4001):
     table = np.concatenate([np.zeros((len(modes), 1)), -shapes @ rings.T], axis=1)
     grid = np.concatenate([[0.0], delta])
     position = np.interp(overlap, grid, np.arange(grid.size))
-    low = np.minimum(position.astype(np.int64), grid.size - 2)
-    frac = position - low
-    q = table[:, low] * (1 - frac) + table[:, low + 1] * frac
-    kept = 0.5 * np.abs(_fourier(q, times, modes.omega)) ** 2  # M = 1
+    amplitude = _table_amplitudes(table, position, np.ones(times.size), float(times[1]),
+                                  modes.omega)  # fmt: skip
+    kept = 0.5 * np.abs(amplitude) ** 2  # M = 1
     return float(2.0 * kept.sum() / (0.5 * 0.5 * v * v))  # both spheres, μ = 1/2
 
 
