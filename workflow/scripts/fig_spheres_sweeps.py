@@ -277,6 +277,13 @@ def _reference_epsilon(v):
     return float(axi.epsilon.values[k]), float(axi.omega_max.values[k])
 
 
+def quasi_static_at(v):
+    """The summary's quasi-static grid at approach speed v, or None if it did not run v."""
+    speeds = SUMMARY.quasi_static_v.values
+    k = int(np.argmin(np.abs(speeds - v)))
+    return SUMMARY.isel(quasi_static_v=k) if abs(speeds[k] - v) < 1e-12 else None
+
+
 def bench_spheres_models(fig):
     axes = fig.subplots(1, 2)
     speeds = sorted(set(SWEEP.v.values))
@@ -299,15 +306,12 @@ def bench_spheres_models(fig):
             if target == "epsilon":
                 ax.loglog(wall.values, abs(np.sqrt(1 - first.values) - ref) + 1e-7, f"C{j}^",
                           ms=6, label=f"first-order, v = {v:g}")  # fmt: skip
-            static_v = SUMMARY.quasi_static_v.values
-            k = int(np.argmin(np.abs(static_v - v)))
-            if target == "epsilon" and abs(static_v[k] - v) < 1e-12:
-                static = SUMMARY.isel(quasi_static_v=k)
+            static = quasi_static_at(v)
+            if target == "epsilon" and static is not None:
                 err = abs(np.sqrt(1 - static.quasi_static_dissipation.values) - ref)
                 ax.loglog(static.quasi_static_dissipation_wall_time.values, err + 1e-7,
                           f"C{j}D", ms=5, label=f"quasi-static, 1st order, v = {v:g}")  # fmt: skip
-            if target == "duration" and abs(static_v[k] - v) < 1e-12:
-                static = SUMMARY.isel(quasi_static_v=k)
+            if target == "duration" and static is not None:
                 ax.loglog(static.quasi_static_wall_time.values, static.quasi_static_deficit.values,
                           f"C{j}D", ms=5, label=f"quasi-static, v = {v:g}")  # fmt: skip
                 limit = float(static.quasi_static_deficit_limit)
@@ -325,21 +329,19 @@ def bench_spheres_models(fig):
 
 def spheres_convergence(fig):
     ax1, ax2, ax3 = fig.subplots(1, 3)
-    static_v = SUMMARY.quasi_static_v.values
     static_w = SUMMARY.quasi_static_omega_max.values
     for j, v in enumerate(sorted(set(SWEEP.v.values))):
         tau_h = float(hertz.contact_duration(v))
         delta_h = float(hertz.max_overlap(v))
         a_h = float(hertz.contact_radius(delta_h))
         # the quasi-static contact of the same modes at this v, if it ran, and its limit
-        k = int(np.argmin(np.abs(static_v - v)))
+        row = quasi_static_at(v)
         limit = np.nan
-        if abs(static_v[k] - v) < 1e-12:
-            static = SUMMARY.quasi_static_deficit.isel(quasi_static_v=k).values
-            limit = float(SUMMARY.quasi_static_deficit_limit.isel(quasi_static_v=k))
+        if row is not None:
+            static = row.quasi_static_deficit.values
+            limit = float(row.quasi_static_deficit_limit)
             ax1.loglog(static_w, static, f"C{j}--", lw=1.0,
                        label=f"quasi-static, v = {v:g}")  # fmt: skip
-            row = SUMMARY.isel(quasi_static_v=k)
             ax3.semilogy(row.quasi_static_contact_duration.values / tau_h,
                          row.quasi_static_dissipation.values, f"C{j}D--", ms=4, lw=0.8,
                          label=f"first order in the quasi-static pulse, v = {v:g}")  # fmt: skip
