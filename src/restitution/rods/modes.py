@@ -29,7 +29,7 @@ Representation. Each mode's displacement is q_iν(t) = Re(a_iν e^{iω_iν t}) i
 fixed at the start of the collision, and c_iν = u⁰_iν a_iν, so that the vibrational
 part of the end-to-end distance (2.2) is V(t) = Re Σ_ν c_iν w_i^ν with w_i =
 e^{2πit/Γ_i}: a polynomial in one phase factor per rod. Evaluating it and its first three
-time derivatives costs one sine and cosine per rod, a complex multiply and four
+time derivatives costs one sine and cosine per rod, two complex multiplies and four
 multiply-adds per mode (the powers w^ν by recurrence in blocks), no transcendental call
 per mode. A δ-collision at t_c adds
 −2iC/(Γ_i ω_iν) w_i(t_c)^{−ν} to c_iν: the energy of every mode changes, |a| does not
@@ -94,7 +94,11 @@ __all__ = [
 #: A contact is a time where the gap is at most this (units of l), closing.
 CONTACT_TOLERANCE = 1e-12
 #: Modes per block of the kernels' arrays.
-_BLOCK = 32
+_BLOCK = 64
+#: A step's root search stops within this fraction below the root of the bound.
+_ROOT_SLACK = 0.05
+#: Another split is tried only if it lengthens the best step by this factor.
+_LENGTHEN = 1.05
 #: Reassociated sums in the mode loops (SIMD), the rest exact.
 _FASTMATH = {"reassoc", "contract", "nsz"}
 #: Evaluations of the gap per collision before the search gives up (status −1).
@@ -192,26 +196,26 @@ def thermal_modes(modes: RodModes, beta, rng, n):
 def _evaluate(t, sep0, vel, t0, c1r, c1i, c2r, c2i, modes, work):
     """The gap r(t) and its first three time derivatives, and their partial sums.
 
-    V_i(t) = Re Σ c_ν w_i^ν, w_i = e^{iω_i t}, and V_i^(q) = Re (iω_i)^q Σ ν^q c_ν w_i^ν;
+    V_i(t) = Re Σ c_ν w_i^ν, w_i = e^{iω_i t}, and V_i^(q) = Re Σ (iω_ν)^q c_ν w_i^ν;
     work.cum1[q, k] (and cum2 for rod 2) is the sum of V^(q) over blocks 0 … k−1. The
-    powers: w^{kB+j+1} = w^{kB} · w^{j+1}, the block's w^{kB} factored out of its sums
-    and ν^q = (ν₀ + j)^q expanded in the block's moments Σ j^r c w^{j+1}; w^{j+1} by
-    doubling, w^{kB} by recurrence (error ≤ (n_blocks + log₂ B) roundings). One function
-    for both rods, with no helper calls in its loops: numba reference-counts the arrays
-    passed to helpers, which costs more than the evaluation of a few hundred modes.
+    powers: w^{kB+j+1} = w^{kB} · w^{j+1}, w^{j+1} by doubling, w^{kB} by recurrence
+    (error ≤ (n_blocks + log₂ B) roundings); then each mode costs two complex multiplies
+    and four multiply-adds into four sums. One function for both rods, with no helper
+    calls in its loops: numba reference-counts the arrays passed to helpers, which costs
+    more than the evaluation of a few hundred modes.
     """
     nb, bsz = c1r.shape
-    s_re, s_im, jw = work.s_re, work.s_im, work.weights
+    s_re, s_im = work.s_re, work.s_im
     gap = sep0 + vel * (t - t0)
     rate = vel
     acc = 0.0
     jerk = 0.0
     for rod in range(2):
         if rod == 0:
-            c_re, c_im, cum = c1r, c1i, work.cum1
+            c_re, c_im, omega, cum = c1r, c1i, modes.omega_short, work.cum1
             omega1 = modes.fundamental_short
         else:
-            c_re, c_im, cum = c2r, c2i, work.cum2
+            c_re, c_im, omega, cum = c2r, c2i, modes.omega_long, work.cum2
             omega1 = modes.fundamental_long
         theta = omega1 * t
         s_re[0] = math.cos(theta)
@@ -226,8 +230,6 @@ def _evaluate(t, sep0, vel, t0, c1r, c1i, c2r, c2i, modes, work):
             m *= 2
         step_r = s_re[bsz - 1]  # w^B
         step_i = s_im[bsz - 1]
-        w2 = omega1 * omega1
-        w3 = w2 * omega1
         br = 1.0
         bi = 0.0
         v0 = 0.0
@@ -237,41 +239,28 @@ def _evaluate(t, sep0, vel, t0, c1r, c1i, c2r, c2i, modes, work):
         for q in range(4):
             cum[q, 0] = 0.0
         for k in range(nb):
-            m0r = 0.0
-            m0i = 0.0
-            m1r = 0.0
-            m1i = 0.0
-            m2r = 0.0
-            m2i = 0.0
-            m3r = 0.0
-            m3i = 0.0
+            p0 = 0.0
+            p1 = 0.0
+            p2 = 0.0
+            p3 = 0.0
             for j in range(bsz):
+                xr = br * s_re[j] - bi * s_im[j]  # w^ν
+                xi = br * s_im[j] + bi * s_re[j]
                 a = c_re[k, j]
                 b = c_im[k, j]
-                pr = a * s_re[j] - b * s_im[j]
-                pi = a * s_im[j] + b * s_re[j]
-                m0r += pr
-                m0i += pi
-                m1r += jw[1, j] * pr
-                m1i += jw[1, j] * pi
-                m2r += jw[2, j] * pr
-                m2i += jw[2, j] * pi
-                m3r += jw[3, j] * pr
-                m3i += jw[3, j] * pi
-            # Σ_block ν^q c w^j = Σ_r C(q, r) ν₀^{q−r} M_r
-            n0 = k * bsz + 1.0
-            n0s = n0 * n0
-            t1r = n0 * m0r + m1r
-            t1i = n0 * m0i + m1i
-            t2r = n0s * m0r + 2.0 * n0 * m1r + m2r
-            t2i = n0s * m0i + 2.0 * n0 * m1i + m2i
-            t3r = n0s * n0 * m0r + 3.0 * n0s * m1r + 3.0 * n0 * m2r + m3r
-            t3i = n0s * n0 * m0i + 3.0 * n0s * m1i + 3.0 * n0 * m2i + m3i
-            # times the block's w^{kB} and (iω₁)^q, real part
-            v0 += br * m0r - bi * m0i
-            v1 -= omega1 * (br * t1i + bi * t1r)
-            v2 -= w2 * (br * t2r - bi * t2i)
-            v3 += w3 * (br * t3i + bi * t3r)
+                re = a * xr - b * xi  # c_ν w^ν
+                im = a * xi + b * xr
+                w1 = omega[k, j]
+                w2 = w1 * w1
+                p0 += re
+                p1 += w1 * im
+                p2 += w2 * re
+                p3 += w2 * w1 * im
+            # Re of i^q: V = Σ re, V̇ = −Σ ω im, V̈ = −Σ ω² re, V⃛ = Σ ω³ im
+            v0 += p0
+            v1 -= p1
+            v2 -= p2
+            v3 += p3
             cum[0, k + 1] = v0
             cum[1, k + 1] = v1
             cum[2, k + 1] = v2
@@ -306,11 +295,13 @@ def _rod_bounds(c_re, c_im, omega, amp_high, quartic_low):
 
 
 @numba.njit(cache=True, nogil=True, fastmath=_FASTMATH)
-def _kick_rod(c_re, c_im, omega, mass, omega1, t, big_c, work):
+def _kick_rod(c_re, c_im, omega, mass, omega1, t, big_c, work, cum):
     """Δc_ν = −2iC/(m ω_ν) w(t)^{−ν} (from Δp_ν = C u⁰_ν μ, eq. 4.14, and |u⁰|² = 2).
 
     The powers w^{kB+j+1} = w^{kB} · w^{j+1} as in :func:`_evaluate`; padded modes (ω = 0)
-    stay zero.
+    stay zero. The partial sums ``cum`` of :func:`_evaluate` at t are updated in closed
+    form: Δc_ν w^ν(t) = −2iC/(m ω_ν), so V and V̈ do not change, V̇ gains 2C/m and V⃛
+    loses 2Cω_ν²/m per mode; the search then needs no evaluation at the kick.
     """
     nb, bsz = c_re.shape
     s_re, s_im = work.s_re, work.s_im
@@ -332,7 +323,11 @@ def _kick_rod(c_re, c_im, omega, mass, omega1, t, big_c, work):
     br = 1.0
     bi = 0.0
     f = 2.0 * big_c / mass
+    d_rate = 0.0
+    d_jerk = 0.0
     for k in range(nb):
+        n_k = 0.0
+        w2_k = 0.0
         for j in range(bsz):
             pr = br * s_re[j] - bi * s_im[j]  # w^ν
             pi = br * s_im[j] + bi * s_re[j]
@@ -341,7 +336,13 @@ def _kick_rod(c_re, c_im, omega, mass, omega1, t, big_c, work):
             g = -f / w_nu if w_nu > 0.0 else 0.0
             c_re[k, j] += g * pi
             c_im[k, j] += g * pr
+            n_k += 1.0 if w_nu > 0.0 else 0.0
+            w2_k += w_nu * w_nu
         br, bi = br * step_r - bi * step_i, br * step_i + bi * step_r
+        d_rate += f * n_k
+        d_jerk -= f * w2_k
+        cum[1, k + 1] += d_rate
+        cum[3, k + 1] += d_jerk
 
 
 class _Work(NamedTuple):
@@ -349,8 +350,6 @@ class _Work(NamedTuple):
 
     s_re: np.ndarray
     s_im: np.ndarray
-    #: j^q, q = 0 … 3, j = 0 … BLOCK − 1: the moments of :func:`_evaluate`.
-    weights: np.ndarray
     #: Partial sums of V^(q) over blocks, shape (4, n_blocks + 1), per rod.
     cum1: np.ndarray
     cum2: np.ndarray
@@ -362,13 +361,7 @@ class _Work(NamedTuple):
 
 @numba.njit(cache=True, nogil=True)
 def _new_work(nb):
-    weights = np.empty((4, _BLOCK))
-    for j in range(_BLOCK):
-        weights[0, j] = 1.0
-        weights[1, j] = j
-        weights[2, j] = j * j
-        weights[3, j] = j * j * j
-    return _Work(np.empty(_BLOCK), np.empty(_BLOCK), weights, np.zeros((4, nb + 1)),
+    return _Work(np.empty(_BLOCK), np.empty(_BLOCK), np.zeros((4, nb + 1)),
                  np.zeros((4, nb + 1)), np.zeros(nb + 1), np.zeros(nb + 1), np.zeros(nb + 1),
                  np.zeros(nb + 1))  # fmt: skip
 
@@ -427,7 +420,7 @@ def _concave_root(c0, c1, c2, c3, c4, lo, guess):
     for _ in range(60):
         if q_hi >= 0.0:  # hi is the root to rounding
             return hi
-        if hi - lo <= 0.05 * hi:
+        if hi - lo <= _ROOT_SLACK * hi:
             break
         slope = c1 + hi * (2.0 * c2 + hi * (3.0 * c3 + hi * 4.0 * c4))
         if slope < 0.0:
@@ -486,13 +479,13 @@ def _certified_step(separation, vel, work, nb, guess):
             c2 = min(cum1[2, k] + cum2[2, k], 0.0) / 2.0
             c3 = min(cum1[3, k] + cum2[3, k], 0.0) / 6.0
             if margin > 0.0:
-                if _quartic(1.05 * best, margin, c1, c2, c3, c4) <= 0.0:
+                if _quartic(_LENGTHEN * best, margin, c1, c2, c3, c4) <= 0.0:
                     continue
-                step = _concave_root(margin, c1, c2, c3, c4, 1.05 * best, guess)
+                step = _concave_root(margin, c1, c2, c3, c4, _LENGTHEN * best, guess)
             elif c1 > 0.0:  # r = 0 just after a δ-collision: q(s)/s, a concave cubic
-                if _quartic(1.05 * best, c1, c2, c3, c4, 0.0) <= 0.0:
+                if _quartic(_LENGTHEN * best, c1, c2, c3, c4, 0.0) <= 0.0:
                     continue
-                step = _concave_root(c1, c2, c3, c4, 0.0, 1.05 * best, guess)
+                step = _concave_root(c1, c2, c3, c4, 0.0, _LENGTHEN * best, guess)
             else:
                 continue
         if step > best:
@@ -501,16 +494,22 @@ def _certified_step(separation, vel, work, nb, guess):
 
 
 @numba.njit(cache=True, nogil=True)
-def _search(t, t_end, sep0, vel, t0, c1r, c1i, c2r, c2i, modes, work, tolerance, counters):
+def _search(t, t_end, sep0, vel, t0, c1r, c1i, c2r, c2i, modes, work, tolerance, counters,
+            fresh=False):  # fmt: skip
     """The first contact in [t, t_end) by certified steps (:func:`_certified_step`):
-    (time, ṙ there), (t_end, inf) if none, (t, nan) at the evaluation limit."""
+    (time, ṙ there), (t_end, inf) if none, (t, nan) at the evaluation limit. ``fresh``:
+    the partial sums in ``work`` already hold the state at t (just after a δ-collision,
+    where r ≥ 0 and ṙ > 0), so the first step needs no evaluation."""
     nb = c1r.shape[0]
     best = 0.0
     while True:
-        gap, rate, _, _ = _evaluate(t, sep0, vel, t0, c1r, c1i, c2r, c2i, modes, work)
-        counters[0] += 1
-        if gap <= tolerance and rate < 0.0:
-            return t, rate
+        if fresh:
+            fresh = False
+        else:
+            gap, rate, _, _ = _evaluate(t, sep0, vel, t0, c1r, c1i, c2r, c2i, modes, work)
+            counters[0] += 1
+            if gap <= tolerance and rate < 0.0:
+                return t, rate
         if counters[0] > _MAX_EVALUATIONS:
             return t, np.nan
         best = _certified_step(sep0 + vel * (t - t0), vel, work, nb, best)  # warm start
@@ -588,7 +587,7 @@ def _collide(c1r, c1i, c2r, c2i, modes, search, fixed_step, count_missed, tolera
             break  # no contact can follow (module docstring)
         if search == 0:
             t_c, rate = _search(t, np.inf, sep0, vel, t0, c1r, c1i, c2r, c2i, modes, work,
-                                tolerance, counters)  # fmt: skip
+                                tolerance, counters, kicks > 0)  # fmt: skip
         else:
             t_c, rate = _fixed_search(t, sep0, vel, t0, c1r, c1i, c2r, c2i, modes, work,
                                       tolerance, fixed_step, count_missed, counters)  # fmt: skip
@@ -600,9 +599,9 @@ def _collide(c1r, c1i, c2r, c2i, modes, search, fixed_step, count_missed, tolera
         # The δ-collision (4.1), (4.14), (4.19) at t_c.
         big_c = -2.0 * rate / (1.0 + modes.mu_d)
         _kick_rod(c1r, c1i, modes.omega_short, modes.mass_short, modes.fundamental_short, t_c,
-                  big_c, work)  # fmt: skip
+                  big_c, work, work.cum1)  # fmt: skip
         _kick_rod(c2r, c2i, modes.omega_long, modes.mass_long, modes.fundamental_long, t_c,
-                  big_c, work)  # fmt: skip
+                  big_c, work, work.cum2)  # fmt: skip
         _rod_bounds(c1r, c1i, modes.omega_short, work.amp1, work.quartic1)
         _rod_bounds(c2r, c2i, modes.omega_long, work.amp2, work.quartic2)
         sep0 = sep0 + vel * (t_c - t0)
