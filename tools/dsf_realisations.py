@@ -14,6 +14,7 @@ import argparse
 
 import numba
 import numpy as np
+import xarray as xr
 
 from restitution.gas import intermediate_scattering_function, simulate
 from restitution.gas.brillouin import adiabatic_sound_speed, fit_sound_modes, sound_speed
@@ -31,12 +32,16 @@ def main(argv=None):
     parser.add_argument("--t-max", type=float, default=1e5)
     parser.add_argument("--n-modes", type=int, default=10)
     parser.add_argument("--k-max", type=float, default=0.016)
+    parser.add_argument("--save-fkt", metavar="PATH",
+                        help="write F(k, t)/S(k) of the lowest modes of every seed here (.nc)")
+    parser.add_argument("--save-modes", type=int, default=8,
+                        help="how many of the lowest modes --save-fkt keeps")
     args = parser.parse_args(argv)
     numba.set_num_threads(1)
     fit = read_dataset(args.fit)
     gamma = fit.attrs["gamma"]
     pbeta = pbeta_spec(fit, args.form)
-    speeds, exponents = [], []
+    speeds, exponents, saved = [], [], []
     for seed in args.seeds:
         ds = simulate(args.n_particles, rule="approximate", gamma=gamma, pbeta=pbeta,
                       t_max=args.t_max, seed=seed, initial="equilibrium", density_modes=64,
@@ -44,7 +49,11 @@ def main(argv=None):
                       n_linear_times=200)  # fmt: skip
         temperature = 2 * float(ds.kinetic_energy.mean()) / args.n_particles
         c_ad, _ = adiabatic_sound_speed(temperature, args.n_modes, parse_gamma(gamma).gamma)
-        fits = fit_sound_modes(intermediate_scattering_function(ds), speed_guess=c_ad)
+        fkt = intermediate_scattering_function(ds)
+        if args.save_fkt:
+            low = fkt.isel(k=slice(0, args.save_modes))
+            saved.append((low / low.isel(lag=0)).expand_dims(seed=[seed]))
+        fits = fit_sound_modes(fkt, speed_guess=c_ad)
         r = sound_speed(fits, k_max=args.k_max, min_periods=10.0)
         speeds.append(r["speed"])
         exponents.append(r["width_exponent"])
@@ -52,6 +61,12 @@ def main(argv=None):
               f"({r['n_modes_used']} modes; adiabatic {c_ad:.4f}), "
               f"width exponent {r['width_exponent']:.3f} ± {r['width_exponent_err']:.3f}",
               flush=True)  # fmt: skip
+    if args.save_fkt:
+        out = xr.concat(saved, "seed").to_dataset(name="normalised_fkt")
+        out["normalised_fkt"].attrs = {"units": "1", "long_name": "F(k, t) / S(k)"}
+        out.attrs = {"n_particles": args.n_particles, "t_max": args.t_max,
+                     "n_modes": args.n_modes, "gamma": str(gamma)}  # fmt: skip
+        out.to_netcdf(args.save_fkt)
     if len(args.seeds) > 1:
         for name, values in (("c_s", speeds), ("width exponent", exponents)):
             v = np.array(values)
