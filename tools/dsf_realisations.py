@@ -32,10 +32,14 @@ def main(argv=None):
     parser.add_argument("--t-max", type=float, default=1e5)
     parser.add_argument("--n-modes", type=int, default=10)
     parser.add_argument("--k-max", type=float, default=0.016)
-    parser.add_argument("--save-fkt", metavar="PATH",
-                        help="write F(k, t)/S(k) of the lowest modes of every seed here (.nc)")
-    parser.add_argument("--save-modes", type=int, default=8,
-                        help="how many of the lowest modes --save-fkt keeps")
+    parser.add_argument(
+        "--save-fkt",
+        metavar="PATH",
+        help="write F(k, t)/S(k) of the lowest modes of every seed here (.nc)",
+    )
+    parser.add_argument(
+        "--save-modes", type=int, default=8, help="how many of the lowest modes --save-fkt keeps"
+    )
     args = parser.parse_args(argv)
     numba.set_num_threads(1)
     fit = read_dataset(args.fit)

@@ -48,7 +48,12 @@ def rod_modes_conjecture(fig):
 def bench_rod_modes(fig):
     (ax1, ax2) = fig.subplots(1, 2)
     bench, fixed = DATA
-    ax1.loglog(bench.n_modes, bench.collisions_per_second, "o-", ms=3, label="collisions/s")
+    ax1.loglog(bench.n_modes, bench.collisions_per_second, "o-", ms=3,
+               label="collisions/s (best of 5 batches)")  # fmt: skip
+    if "collisions_per_second_median" in bench:
+        ax1.loglog(bench.n_modes, bench.collisions_per_second_median, "-", color="C0", lw=0.6,
+                   alpha=0.6, label="collisions/s (median)")  # fmt: skip
+    ax1.plot([256], [1000], "*", color="k", ms=8, label="target: 1000/s at N_mod = 256")
     ax1.loglog(bench.n_modes, bench.evaluations, "s--", ms=3, label="gap evaluations/collision")
     ax1.loglog(bench.n_modes, bench.n_contacts, "^:", ms=3, label="delta-collisions/collision")
     exponent = bench.attrs.get("cost_exponent", np.nan)

@@ -35,38 +35,49 @@ def fastest_period(gamma, n_modes):
     return 2 * np.pi / (modes.fundamental_short * n_modes)
 
 
-def _timed(gamma, n_modes, beta, *, seed, min_seconds, **kwargs):
-    """Collisions in doubling batches until ``min_seconds``; (rate, details of the last)."""
+def _timed(gamma, n_modes, beta, *, seed, min_seconds, repeats=5, **kwargs):
+    """Rates of ``repeats`` batches of collisions on distinct seeds, each batch sized (by
+    doubling) to take ``min_seconds / repeats``: (best rate, median rate, details of the
+    last batch). The best of repeats estimates the speed of an otherwise idle core, as
+    :mod:`timeit` does; the median shows the spread on a shared machine."""
     collide_modes(gamma, n_modes, beta, 1, seed=seed, **kwargs)  # compile, warm caches
-    count, elapsed, batch = 0, 0.0, 1
-    while elapsed < min_seconds:
+    batch = 1
+    while True:
         t0 = time.perf_counter()
-        ds = collide_modes(gamma, n_modes, beta, batch, seed=seed + count, details=True,
-                           **kwargs)  # fmt: skip
-        elapsed += time.perf_counter() - t0
-        count += batch
+        collide_modes(gamma, n_modes, beta, batch, seed=seed, **kwargs)
+        if time.perf_counter() - t0 >= min_seconds / repeats:
+            break
         batch *= 2
-    return count / elapsed, ds
+    rates = []
+    for k in range(repeats):
+        t0 = time.perf_counter()
+        ds = collide_modes(gamma, n_modes, beta, batch, seed=seed + 1 + k * batch,
+                           details=True, **kwargs)  # fmt: skip
+        rates.append(batch / (time.perf_counter() - t0))
+    return max(rates), float(np.median(rates)), ds
 
 
 def benchmark_modes(gamma, beta, n_modes, *, seed=0, min_seconds=2.0, log=None):
     """Collisions per second of :func:`collide_modes` (bounded search) against N_mod.
 
-    Returns a Dataset over ``n_modes``: collisions per second on one thread, gap
+    Returns a Dataset over ``n_modes``: collisions per second on one thread (best and
+    median of five batches on distinct seeds, :func:`_timed`), gap
     evaluations and δ-collisions per collision, and the wall time per evaluation and
     mode; attributes ``cost_exponent`` (and its error): the slope of log(cost) against
     log N_mod over N_mod ≥ 64, and of the evaluations and δ-collisions likewise.
     """
     rows = []
     for n in n_modes:
-        rate, ds = _timed(gamma, int(n), beta, seed=seed, min_seconds=min_seconds)
+        rate, median, ds = _timed(gamma, int(n), beta, seed=seed, min_seconds=min_seconds)
         evaluations = float(ds.evaluations.mean())
-        rows.append((rate, evaluations, float(ds.n_contacts.mean()),
+        rows.append((rate, median, evaluations, float(ds.n_contacts.mean()),
                      1e9 / (rate * evaluations * 2 * max(int(n), 1))))  # fmt: skip
         if log is not None:
-            log(f"N_mod = {n}: {rate:.4g} collisions/s, {evaluations:.4g} evaluations, "
-                f"{rows[-1][2]:.4g} delta-collisions per collision")  # fmt: skip
-    rate, evaluations, contacts, per_mode = (np.array(c) for c in zip(*rows, strict=True))
+            log(f"N_mod = {n}: {rate:.4g} collisions/s (median {median:.4g}), "
+                f"{evaluations:.4g} evaluations, {rows[-1][3]:.4g} delta-collisions per "
+                "collision")  # fmt: skip
+    columns = (np.array(c) for c in zip(*rows, strict=True))
+    rate, median, evaluations, contacts, per_mode = columns
     n = np.asarray(n_modes, dtype=float)
     attrs = {"gamma": str(gamma), "beta": float(beta)}
     big = n >= 64
@@ -78,7 +89,9 @@ def benchmark_modes(gamma, beta, n_modes, *, seed=0, min_seconds=2.0, log=None):
     return xr.Dataset(
         {
             "collisions_per_second": ("n_modes", rate, {"units": "1/s", "long_name":
-                "collisions per second, bounded search, one thread"}),
+                "collisions per second, bounded search, one thread (best of 5 batches)"}),
+            "collisions_per_second_median": ("n_modes", median, {"units": "1/s",
+                "long_name": "collisions per second, median of 5 batches"}),
             "evaluations": ("n_modes", evaluations, _ONE | {"long_name":
                 "gap evaluations per collision"}),
             "n_contacts": ("n_modes", contacts, _ONE | {"long_name":
