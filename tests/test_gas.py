@@ -6,7 +6,15 @@ from scipy import stats
 
 from restitution.gas import simulate
 from restitution.gas.benchmark import DEFAULT_PBETA
-from restitution.gas.ring import COLLAPSE, PRECISION_LIMIT, init_queue, run_events
+from restitution.gas.ring import (
+    COLLAPSE,
+    COLLISION_LIMIT,
+    PRECISION_LIMIT,
+    init_queue,
+    run_events,
+    to_gaps,
+    to_positions,
+)
 from restitution.gas.simulation import prepare_run
 
 PBETA = DEFAULT_PBETA  # the γ = 4/5 thesis-form fit of the default run
@@ -89,6 +97,60 @@ def test_round_off_collapse_is_told_from_a_physical_one():
     assert codes == [COLLAPSE, PRECISION_LIMIT]
     assert out_of_order[0] == 0
     assert out_of_order[1] > 1000
+
+
+def test_gap_state_follows_the_position_state():
+    """The damped stochastic gas run with gaps as its state makes the same collisions as
+    with positions (same pairs, same random numbers) to rounding: velocities, baths and
+    positions agree after 10 000 collisions (the gas is chaotic: they part by
+    4e-13 there, growing tenfold every ~2000 collisions), and a round trip through to_gaps and
+    to_positions returns the positions."""
+
+    def run_10k(gaps):
+        run = prepare_run(200, rule="approximate", pbeta=PBETA, seed=8, damping_time=50.0)
+        if gaps:
+            to_gaps(run.ring, 0.0)
+            init_queue(run.ring, run.queue, 0.0, gaps=True)
+        step = run.progress._replace(max_collisions=10_000)
+        code = run_events(run.ring, run.queue, run.rule, run.rules, step, 1e9, gaps=gaps)
+        assert code == COLLISION_LIMIT
+        return run, float(run.progress.clock[0])
+
+    by_positions, now = run_10k(False)
+    state = by_positions.ring.state
+    positions = state[:, 0] + state[:, 2] * (now - state[:, 1])
+    by_gaps, now_gaps = run_10k(True)
+    assert now_gaps == pytest.approx(now, rel=1e-12)
+    to_positions(by_gaps.ring, now, origin=positions[0])
+    np.testing.assert_allclose(by_gaps.ring.state[:, 2], state[:, 2], rtol=0, atol=1e-9)
+    baths = state[:, 3] * np.exp(-(now - state[:, 1]) / 50.0)
+    np.testing.assert_allclose(by_gaps.ring.state[:, 3], baths, rtol=1e-8)
+    np.testing.assert_allclose(by_gaps.ring.state[:, 0], positions, rtol=0, atol=1e-9)
+    # the round trip alone
+    run = prepare_run(200, rule="approximate", pbeta=PBETA, seed=8)
+    start = run.ring.state[:, 0].copy()
+    to_gaps(run.ring, 0.0)
+    to_positions(run.ring, 0.0, origin=start[0])
+    np.testing.assert_allclose(run.ring.state[:, 0], start, rtol=0, atol=1e-12)
+
+
+def test_gap_state_finds_the_constant_epsilon_collapse_too():
+    """The unshifted constant-ε collapse of the test above, with gaps as the state: a
+    collapse as well, with no pair ever out of order, within 1 % of the same time (the
+    gas is chaotic, so the two runs part long before; 107.32 and 106.85)."""
+    ends = []
+    for gaps in (False, True):
+        run = prepare_run(500, rule="constant", seed=3)
+        if gaps:
+            to_gaps(run.ring, 0.0)
+            init_queue(run.ring, run.queue, 0.0, gaps=True)
+        code = run_events(run.ring, run.queue, run.rule, run.rules, run.progress, 200.0,
+                          gaps=gaps)  # fmt: skip
+        ends.append((code, float(run.progress.clock[0]), int(run.progress.counters[3])))
+    (code_x, t_x, lost_x), (code_g, t_g, lost_g) = ends
+    assert code_x == code_g == COLLAPSE
+    assert lost_x == lost_g == 0
+    assert t_g == pytest.approx(t_x, rel=0.01)
 
 
 def test_elastic_equal_masses_exchange_velocities():

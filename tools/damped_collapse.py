@@ -7,7 +7,10 @@ Runs the default damped gas (N = 10³, approximate rule, τ = 100, the workflow'
 * plain: as ``simulate`` runs it, with positions near 10³ and times up to 10⁶;
 * rebased: at the start of every epoch, times are shifted so that the epoch starts at
   0 and positions so that the densest cluster sits at 0, which keeps about six
-  decimal digits more in the times and, where the cluster is, in the positions.
+  decimal digits more in the times and, where the cluster is, in the positions;
+* with ``--gaps``: gaps as the state (``restitution.gas.ring.to_gaps``), which keep a
+  rounding relative to each gap however small the gaps become and wherever the cluster
+  sits; a rebased variant then re-bases only the clock.
 
 When the event loop stops (inelastic collapse, or precision limit: approaching pairs
 found out of order by round-off), it steps on one collision at a time and records the
@@ -17,6 +20,7 @@ relative velocity, β = E_tr/T̄_B and ε. About 10 minutes on one core.
 Usage (from the repository root)::
 
     python tools/damped_collapse.py [--t-max 1.2e6] [--epoch 1000] [--variant both]
+        [--gaps] [--boost] [--trace T.npy] [--final F.npy]
 """
 
 import argparse
@@ -32,6 +36,7 @@ from restitution.gas.ring import (
     RUNNING,
     init_queue,
     run_events,
+    to_gaps,
 )
 from restitution.gas.simulation import prepare_run
 from restitution.seeds import job_seed_sequence
@@ -46,11 +51,32 @@ def _seed_numba(seed):
 
 
 STATUS = {RUNNING: "running", COLLAPSE: "inelastic collapse", PRECISION_LIMIT: "precision limit"}
+#: Gaps as the state (``--gaps``; restitution.gas.ring.to_gaps) instead of positions.
+GAPS = False
 
 
-def _densest(pos, width=20):
+def _gaps_at(run, now):
+    """Every gap (i, i + 1) at ``now``, in either representation."""
+    s = run.ring.state
+    if GAPS:
+        rel = s[:, V] - np.roll(s[:, V], -1)
+        return s[:, X] - rel * (now - np.maximum(s[:, LAST], np.roll(s[:, LAST], -1)))
+    pos = s[:, X] + s[:, V] * (now - s[:, LAST])
+    return np.diff(np.r_[pos, pos[0] + run.ring.length])
+
+
+def _spacing(run, now, idx):
+    """Float spacing of what the state holds for particles ``idx``: their positions,
+    or their gaps."""
+    s = run.ring.state
+    if GAPS:
+        return np.spacing(np.max(np.abs(_gaps_at(run, now)[idx])))
+    return np.spacing(np.max(np.abs(s[idx, X] + s[idx, V] * (now - s[idx, LAST]))))
+
+
+def _densest(gaps, width=20):
     """Index of the particle at the centre of the densest run of ``width`` gaps."""
-    return int(np.argmin(np.convolve(np.diff(pos), np.ones(width), mode="same")))
+    return int(np.argmin(np.convolve(gaps[:-1], np.ones(width), mode="same")))
 
 
 def _rebase(run, now, boost=False):
@@ -59,8 +85,13 @@ def _rebase(run, now, boost=False):
     rules see only relative velocities, so the dynamics is unchanged, but the cluster's
     relative velocities are no longer small differences of large numbers)."""
     state, masses = run.ring.state, run.ring.masses
+    centre = _densest(_gaps_at(run, now))
+    if GAPS:  # only the clock to re-base: gaps do not see translations
+        state[:, LAST] -= now
+        run.progress.clock[:] = 0.0
+        init_queue(run.ring, run.queue, 0.0, gaps=True)
+        return
     pos = state[:, X] + state[:, V] * (now - state[:, LAST])
-    centre = _densest(pos)
     state[:, X] = pos - pos[centre]
     if boost:
         near = slice(max(centre - 10, 0), centre + 11)
@@ -82,8 +113,8 @@ def _records(run, count):
         if not np.isfinite(tc):
             break
         j = (pair + 1) % n
-        xi = state[pair, X] + state[pair, V] * (tc - state[pair, LAST])
-        xj = state[j, X] + state[j, V] * (tc - state[j, LAST]) + (ring.length if j == 0 else 0)
+        gap = _gaps_at(run, tc)[pair]
+        spacing = _spacing(run, tc, [pair, j])
         u = state[pair, V] - state[j, V]
         mi, mj = masses[pair & 1], masses[j & 1]
         e_tr = 0.5 * mi * mj / (mi + mj) * u * u
@@ -91,9 +122,9 @@ def _records(run, count):
         bath = 0.5 * np.sum(state[[pair, j], BATH] * decay)
         step = progress._replace(max_collisions=int(progress.counters[0]) + 1,
                                  collapse_window=10**15)  # fmt: skip
-        run_events(ring, queue, run.rule, run.rules, step, np.inf)
+        run_events(ring, queue, run.rule, run.rules, step, np.inf, gaps=GAPS)
         u_after = state[pair, V] - state[j, V]
-        rows.append((tc, xj - xi, np.spacing(max(abs(xi), abs(xj))), u,
+        rows.append((tc, gap, spacing, u,
                      e_tr / bath if bath > 0 else np.inf, -u_after / u))  # fmt: skip
     return np.array(rows)
 
@@ -102,11 +133,11 @@ def _cluster_stats(run, now):
     """Densest cluster: velocity, median gap and |u| of its 20 pairs, and the float
     spacing of its velocities."""
     state = run.ring.state
-    pos = state[:, X] + state[:, V] * (now - state[:, LAST])
-    c = _densest(pos)
+    gaps = _gaps_at(run, now)
+    c = _densest(gaps)
     near = slice(max(c - 10, 0), c + 11)
     v = state[near, V]
-    return (float(np.mean(v)), float(np.median(np.diff(pos[near]))),
+    return (float(np.mean(v)), float(np.median(gaps[max(c - 10, 0) : c + 10])),
             float(np.median(np.abs(np.diff(v)))), float(np.spacing(np.max(np.abs(v)))))  # fmt: skip
 
 
@@ -142,14 +173,13 @@ def _replay(run, t_stop):
         bath = 0.5 * np.sum(state[[pair, j], BATH] * decay)
         lost = int(progress.counters[3])
         step = progress._replace(max_collisions=int(progress.counters[0]) + 1)
-        code = run_events(ring, queue, run.rule, run.rules, step, t_stop)
+        code = run_events(ring, queue, run.rule, run.rules, step, t_stop, gaps=GAPS)
         lost = int(progress.counters[3]) - lost if progress.counters[3] >= lost else 0
         idx = np.array([pair - 1, pair, j, (j + 1) % n]) % n
-        pos = state[idx, X] + state[idx, V] * (tc - state[idx, LAST])
-        gaps = np.diff(pos)[[0, 2]]
+        gaps = _gaps_at(run, tc)[idx[[0, 2]]]
         rows.append((tc, pair, abs(u), e_tr / bath if bath > 0 else np.inf,
                      abs(state[pair, V] - state[j, V]) / abs(u), np.min(np.abs(gaps)),
-                     np.spacing(np.max(np.abs(pos))), lost))  # fmt: skip
+                     _spacing(run, tc, idx), lost))  # fmt: skip
     return np.array(rows), code
 
 
@@ -160,6 +190,9 @@ def _run(rebased, t_max, epoch, boost=False, trace=None, final=False):
     run = prepare_run(1000, rule="approximate", pbeta=DEFAULT_PBETA,
                       seed=job_seed_sequence(2000, "gas", "damped_1k"), initial="cold",
                       damping_time=100.0)  # fmt: skip
+    if GAPS:
+        to_gaps(run.ring, 0.0)
+        init_queue(run.ring, run.queue, 0.0, gaps=True)
     origin = 0.0  # absolute time of the clock's zero (moves only when rebased)
     t_abs = 0.0
     code = RUNNING
@@ -171,7 +204,7 @@ def _run(rebased, t_max, epoch, boost=False, trace=None, final=False):
             saved = _snapshot(run)
             _seed_numba(10_000 + epoch_index)
         code = run_events(run.ring, run.queue, run.rule, run.rules, run.progress,
-                          t_stop - origin)  # fmt: skip
+                          t_stop - origin, gaps=GAPS)  # fmt: skip
         epoch_index += 1
         if code != RUNNING:
             if final:
@@ -210,7 +243,12 @@ def main(argv=None):
         help="replay the epoch that stops collision by collision "
         "and write the rows here (.npy); reseeds every epoch",
     )
+    parser.add_argument("--gaps", action="store_true",
+                        help="gaps as the state (restitution.gas.ring.to_gaps); with a "
+                        "rebased variant only the clock is re-based")  # fmt: skip
     args = parser.parse_args(argv)
+    global GAPS
+    GAPS = args.gaps
     variants = {"plain": (False,), "rebased": (True,), "both": (False, True)}[args.variant]
     for rebased in variants:
         trace = []
@@ -223,6 +261,7 @@ def main(argv=None):
             # columns: time, collisions, cluster velocity, median gap, median |u|, spacing
             np.save(args.trace, np.array(trace))
         name = ("rebased and boosted" if args.boost else "rebased") if rebased else "plain"
+        name += ", gaps as the state" if GAPS else ""
         print(f"{name}: {STATUS[code]} at t = {stop:.10g} after {int(run.progress.counters[0])} "
               f"collisions")  # fmt: skip
         if code == RUNNING:

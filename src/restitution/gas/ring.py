@@ -48,6 +48,8 @@ __all__ = [
     "init_queue",
     "run_events",
     "run_events_scan",
+    "to_gaps",
+    "to_positions",
 ]
 
 RUNNING, COLLAPSE, COLLISION_LIMIT, PRECISION_LIMIT = 0, 1, 2, 3
@@ -91,59 +93,109 @@ class Progress(NamedTuple):
 
 
 @numba.njit(cache=True, nogil=True, inline="always")
-def _pair_time(i, n, length, state, now):
+def _pair_time(i, n, length, state, now, gaps):
     """Collision time of the pair (i, i+1 mod n) seen from ``now`` (inf if separating),
     and whether the pair, approaching, was found out of order.
 
     Exact arithmetic never puts approaching particles out of order; rounding of
     positions near a float spacing does. Such a gap counts as zero (the collision is
-    now), and the event loop counts these as a loss of precision.
+    now), and the event loop counts these as a loss of precision. With ``gaps`` the
+    state holds gaps, not positions (:func:`to_gaps`).
     """
     j = i + 1 if i + 1 < n else 0
     rel = state[i, V] - state[j, V]
     if rel <= 0.0:
         return np.inf, False
-    xi = state[i, X] + state[i, V] * (now - state[i, LAST])
-    xj = state[j, X] + state[j, V] * (now - state[j, LAST])
-    if j == 0:
-        xj += length
-    gap = xj - xi
+    if gaps:
+        gap = state[i, X] - rel * (now - max(state[i, LAST], state[j, LAST]))
+    else:
+        xi = state[i, X] + state[i, V] * (now - state[i, LAST])
+        xj = state[j, X] + state[j, V] * (now - state[j, LAST])
+        if j == 0:
+            xj += length
+        gap = xj - xi
     if gap < 0.0:
         return now, True
     return now + gap / rel, False
 
 
 @numba.njit(cache=True, nogil=True)
-def _init_queue(state, length, now, times, tree, size):
+def _init_queue(state, length, now, times, tree, size, gaps):
     n = state.shape[0]
     for i in range(n):
-        times[size + i] = _pair_time(i, n, length, state, now)[0]
+        times[size + i] = _pair_time(i, n, length, state, now, gaps)[0]
     tree_build(times, tree, size, n)
 
 
-def init_queue(ring: Ring, queue: EventQueue, now: float = 0.0) -> None:
-    """Fill ``queue`` with every pair's next collision time seen from ``now``."""
-    _init_queue(ring.state, ring.length, now, queue.times, queue.tree, queue.size)
+def init_queue(ring: Ring, queue: EventQueue, now: float = 0.0, *, gaps: bool = False) -> None:
+    """Fill ``queue`` with every pair's next collision time seen from ``now``; ``gaps``:
+    the state holds gaps (:func:`to_gaps`)."""
+    _init_queue(ring.state, ring.length, now, queue.times, queue.tree, queue.size, bool(gaps))
+
+
+def _to_now(ring: Ring, now: float) -> np.ndarray:
+    """Positions at ``now``; baths decayed to ``now`` and every clock set to it."""
+    state = ring.state
+    positions = state[:, X] + state[:, V] * (now - state[:, LAST])
+    state[:, BATH] *= np.exp(-ring.damping_rate * (now - state[:, LAST]))
+    state[:, LAST] = now
+    return positions
+
+
+def to_gaps(ring: Ring, now: float) -> None:
+    """Hold gaps instead of positions, in place: column X becomes the gap from each
+    particle to its right neighbour (across the ring for the last), at the later of the
+    two particles' last collisions.
+
+    Positions near x carry an absolute rounding of ~1e-16 x, so gaps far below the float
+    spacing of the positions cannot be told from zero; a gap carries a rounding
+    relative to itself, and translations do not enter at all. Run with ``gaps=True``
+    (:func:`init_queue`, :func:`run_events`) and back with :func:`to_positions`.
+    """
+    x = _to_now(ring, now)
+    ring.state[:, X] = np.diff(np.r_[x, x[0] + ring.length])
+
+
+def to_positions(ring: Ring, now: float, origin: float = 0.0) -> None:
+    """Undo :func:`to_gaps` at ``now``, in place, with particle 0 at ``origin``."""
+    state = ring.state
+    n = state.shape[0]
+    gaps = state[:, X] - (state[:, V] - np.roll(state[:, V], -1)) * (
+        now - np.maximum(state[:, LAST], np.roll(state[:, LAST], -1)))  # fmt: skip
+    _to_now(ring, now)
+    state[:, X] = origin + np.r_[0.0, np.cumsum(gaps[: n - 1])]
 
 
 @numba.njit(cache=True, nogil=True, inline="always")
 def _collide(i, tc, state, masses, n_modes, damping_rate, rule, epsilon, table, exact, beta_hist,
-             hist_lo, hist_inv_width):  # fmt: skip
+             hist_lo, hist_inv_width, gaps):  # fmt: skip
     """Advance the pair (i, i+1) to time tc and apply one collision. Returns used_table.
 
     Even particles are the shorter rods (mass masses[0]), odd ones the longer. The
     ring's fields come unpacked: the caller's loop unpacks them once (reading an
-    array out of a tuple costs a reference count each time).
+    array out of a tuple costs a reference count each time). With ``gaps``, the two
+    neighbouring gaps are brought to tc (their rates of change are about to change)
+    and the pair's own gap is 0; the rule is the same.
     """
     n = state.shape[0]
     j = i + 1 if i + 1 < n else 0
+    if gaps:
+        left = i - 1 if i > 0 else n - 1
+        right = j + 1 if j + 1 < n else 0
+        state[left, X] -= (state[left, V] - state[i, V]) * (
+            tc - max(state[left, LAST], state[i, LAST]))  # fmt: skip
+        if j != left:  # a ring of two has one neighbouring gap
+            state[j, X] -= (state[j, V] - state[right, V]) * (
+                tc - max(state[j, LAST], state[right, LAST]))  # fmt: skip
+        state[i, X] = 0.0
+    else:
+        state[i, X] += state[i, V] * (tc - state[i, LAST])
+        state[j, X] += state[j, V] * (tc - state[j, LAST])
     dt = tc - state[i, LAST]
-    state[i, X] += state[i, V] * dt
     state[i, LAST] = tc
     if damping_rate > 0.0:
         state[i, BATH] *= math.exp(-damping_rate * dt)
     dt = tc - state[j, LAST]
-    state[j, X] += state[j, V] * dt
     state[j, LAST] = tc
     if damping_rate > 0.0:
         state[j, BATH] *= math.exp(-damping_rate * dt)
@@ -177,7 +229,7 @@ def _collide(i, tc, state, masses, n_modes, damping_rate, rule, epsilon, table, 
 
 
 @numba.njit(cache=True, nogil=True, inline="always")
-def _event_loop(ring, queue, rule, rules, progress, t_stop):
+def _event_loop(ring, queue, rule, rules, progress, t_stop, gaps):
     """Process collisions up to time ``t_stop`` (tournament-tree algorithm).
 
     Every ``progress.collapse_window`` collisions the time advanced is compared
@@ -202,15 +254,15 @@ def _event_loop(ring, queue, rule, rules, progress, t_stop):
         if counters[0] >= max_collisions:
             return COLLISION_LIMIT
         used = _collide(pair, tc, state, masses, n_modes, damping_rate, rule, epsilon, table,
-                        exact, beta_hist, hist_lo, hist_inv_width)  # fmt: skip
+                        exact, beta_hist, hist_lo, hist_inv_width, gaps)  # fmt: skip
         if not used:
             counters[1] += 1
         clock[0] = tc
         left = pair - 1 if pair > 0 else n - 1
         right = pair + 1 if pair + 1 < n else 0
-        t_pair, lost_pair = _pair_time(pair, n, length, state, tc)
-        t_left, lost_left = _pair_time(left, n, length, state, tc)
-        t_right, lost_right = _pair_time(right, n, length, state, tc)
+        t_pair, lost_pair = _pair_time(pair, n, length, state, tc, gaps)
+        t_left, lost_left = _pair_time(left, n, length, state, tc, gaps)
+        t_right, lost_right = _pair_time(right, n, length, state, tc, gaps)
         times[size + pair] = t_pair
         times[size + left] = t_left
         times[size + right] = t_right
@@ -233,37 +285,57 @@ def _event_loop(ring, queue, rule, rules, progress, t_stop):
             clock[1] = tc
 
 
-# One compiled loop per rule: the rule is a constant inside each, so the compiler drops
-# the other rules' code, which otherwise costs most of the time of a collision.
+# One compiled loop per rule and representation: both are constants inside each, so the
+# compiler drops the other rules' code, which otherwise costs most of the time of a
+# collision.
 @numba.njit(cache=True, nogil=True)
 def _run_constant(ring, queue, rules, progress, t_stop):
-    return _event_loop(ring, queue, 0, rules, progress, t_stop)
+    return _event_loop(ring, queue, 0, rules, progress, t_stop, False)
 
 
 @numba.njit(cache=True, nogil=True)
 def _run_approximate(ring, queue, rules, progress, t_stop):
-    return _event_loop(ring, queue, 1, rules, progress, t_stop)
+    return _event_loop(ring, queue, 1, rules, progress, t_stop, False)
 
 
 @numba.njit(cache=True, nogil=True)
 def _run_exact(ring, queue, rules, progress, t_stop):
-    return _event_loop(ring, queue, 2, rules, progress, t_stop)
+    return _event_loop(ring, queue, 2, rules, progress, t_stop, False)
 
 
-_LOOPS = (_run_constant, _run_approximate, _run_exact)  # indexed by rules.RULES
+@numba.njit(cache=True, nogil=True)
+def _run_constant_gaps(ring, queue, rules, progress, t_stop):
+    return _event_loop(ring, queue, 0, rules, progress, t_stop, True)
+
+
+@numba.njit(cache=True, nogil=True)
+def _run_approximate_gaps(ring, queue, rules, progress, t_stop):
+    return _event_loop(ring, queue, 1, rules, progress, t_stop, True)
+
+
+@numba.njit(cache=True, nogil=True)
+def _run_exact_gaps(ring, queue, rules, progress, t_stop):
+    return _event_loop(ring, queue, 2, rules, progress, t_stop, True)
+
+
+_LOOPS = {  # by (rules.RULES, gaps)
+    (0, False): _run_constant, (1, False): _run_approximate, (2, False): _run_exact,
+    (0, True): _run_constant_gaps, (1, True): _run_approximate_gaps, (2, True): _run_exact_gaps,
+}  # fmt: skip
 
 
 def run_events(ring: Ring, queue: EventQueue, rule: int, rules: CollisionRules,
-               progress: Progress, t_stop: float) -> int:  # fmt: skip
+               progress: Progress, t_stop: float, *, gaps: bool = False) -> int:  # fmt: skip
     """Process collisions up to ``t_stop`` with rule ``rule`` (``rules.RULES``).
 
     Updates ``ring.state``, ``queue`` and ``progress`` in place and returns the
-    status: RUNNING (``t_stop`` reached, or nothing left to happen), COLLAPSE or
-    COLLISION_LIMIT.
+    status: RUNNING (``t_stop`` reached, or nothing left to happen), COLLAPSE,
+    COLLISION_LIMIT or PRECISION_LIMIT. ``gaps``: the state holds gaps
+    (:func:`to_gaps`; the queue filled with ``gaps=True``).
     """
     if queue.size < ring.state.shape[0] or queue.times.shape != (2 * queue.size,):
         raise ValueError("queue must come from queue.tree_arrays(n_particles)")
-    return _LOOPS[rule](ring, queue, rules, progress, float(t_stop))
+    return _LOOPS[rule, bool(gaps)](ring, queue, rules, progress, float(t_stop))
 
 
 @numba.njit(cache=True, nogil=True)
@@ -277,13 +349,13 @@ def _scan(ring, rule, rules, progress, t_stop):
         now = clock[0]
         best, best_t = -1, np.inf
         for i in range(n):
-            t = _pair_time(i, n, length, state, now)[0]
+            t = _pair_time(i, n, length, state, now, False)[0]
             if t < best_t:
                 best, best_t = i, t
         if best < 0 or best_t > t_stop:
             return RUNNING
         _collide(best, best_t, state, masses, ring.n_modes, 0.0, rule, epsilon, table, exact,
-                 no_hist, 0.0, 0.0)  # fmt: skip
+                 no_hist, 0.0, 0.0, False)  # fmt: skip
         clock[0] = best_t
         counters[0] += 1
     return COLLISION_LIMIT
