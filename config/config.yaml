@@ -40,7 +40,7 @@ gas:
     exact_10k:       {rule: exact, n_particles: 10000, t_max: 1.0e+5, initial: cold,
                       snapshot_times: [14000, 20000, 100000]}
     exact_50:        {rule: exact, n_particles: 50, t_max: 1.0e+4, initial: cold}
-    constant_10k:    {rule: constant, n_particles: 10000, t_max: 1.0e+5, initial: cold}
+    constant_10k:    {rule: constant, n_particles: 10000, t_max: 1.0e+5, initial: cold, state: gaps}
     approximate_10k: {rule: approximate, n_particles: 10000, t_max: 1.0e+6, initial: cold,
                       snapshot_times: [14000, 20000]}
     # The cluster scenes of Figs. 3.3-3.7 at N_mod = 100, with the approximate rule (why:

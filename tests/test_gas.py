@@ -72,7 +72,7 @@ def test_stationary_collision_rate_kinetic_theory(equilibrium_run):
 def test_constant_rule_collapses_stochastic_does_not():
     """ε = γ = 0.8 runs into the inelastic collapse (ch. 3.2.2); the vibrating rods,
     from the same initial state, do not."""
-    collapsed = simulate(500, rule="constant", t_max=200.0, seed=3)
+    collapsed = simulate(500, rule="constant", t_max=200.0, seed=3, state="gaps")
     assert collapsed.attrs["status"] == "inelastic_collapse"
     assert 0 < collapsed.attrs["collapse_time"] < 200
     stochastic = simulate(500, rule="approximate", pbeta=PBETA, t_max=200.0, seed=3)
@@ -82,21 +82,18 @@ def test_constant_rule_collapses_stochastic_does_not():
     assert collapsed.kinetic_energy[0] == stochastic.kinetic_energy[0]
 
 
-def test_round_off_collapse_is_told_from_a_physical_one():
-    """The same constant-ε collapse, once at positions near 0 and once shifted by 10⁹
-    (float spacing 1.2e-7): the first is an inelastic collapse with no pair ever out of
-    order, the second ends as a precision limit, with thousands of approaching pairs
-    that round-off put out of order."""
-    codes, out_of_order = [], []
+def test_positions_end_every_collapse_at_the_float_floor():
+    """The constant-ε collapse with positions as the state, once near 0 and once shifted
+    by 10⁹ (float spacing 1.2e-7): both end as a precision limit, at approaching pairs
+    that round-off put at zero distance or out of order. Positions cannot follow a
+    collapse to its end; the gap state can (the next tests)."""
     for shift in (0.0, 1e9):
         run = prepare_run(500, rule="constant", seed=3)
         run.ring.state[:, 0] += shift  # a translation: exact arithmetic would not notice
         init_queue(run.ring, run.queue, 0.0)
-        codes.append(run_events(run.ring, run.queue, run.rule, run.rules, run.progress, 200.0))
-        out_of_order.append(int(run.progress.counters[3]))
-    assert codes == [COLLAPSE, PRECISION_LIMIT]
-    assert out_of_order[0] == 0
-    assert out_of_order[1] > 1000
+        code = run_events(run.ring, run.queue, run.rule, run.rules, run.progress, 200.0)
+        assert code == PRECISION_LIMIT
+        assert run.progress.counters[3] > 1000
 
 
 def test_gap_state_follows_the_position_state():
@@ -135,9 +132,10 @@ def test_gap_state_follows_the_position_state():
 
 
 def test_gap_state_finds_the_constant_epsilon_collapse_too():
-    """The unshifted constant-ε collapse of the test above, with gaps as the state: a
-    collapse as well, with no pair ever out of order, within 1 % of the same time (the
-    gas is chaotic, so the two runs part long before; 107.32 and 106.85)."""
+    """The unshifted constant-ε collapse of the test above, with gaps as the state: an
+    inelastic collapse, with no pair ever out of order, within 1 % of the time where the
+    positions run hits the float floor (the gas is chaotic, so the two runs part long
+    before; 106.85 and 107.32)."""
     ends = []
     for gaps in (False, True):
         run = prepare_run(500, rule="constant", seed=3)
@@ -147,10 +145,28 @@ def test_gap_state_finds_the_constant_epsilon_collapse_too():
         code = run_events(run.ring, run.queue, run.rule, run.rules, run.progress, 200.0,
                           gaps=gaps)  # fmt: skip
         ends.append((code, float(run.progress.clock[0]), int(run.progress.counters[3])))
-    (code_x, t_x, lost_x), (code_g, t_g, lost_g) = ends
-    assert code_x == code_g == COLLAPSE
-    assert lost_x == lost_g == 0
+    (code_x, t_x, _), (code_g, t_g, lost_g) = ends
+    assert (code_x, code_g) == (PRECISION_LIMIT, COLLAPSE)
+    assert lost_g == 0
     assert t_g == pytest.approx(t_x, rel=0.01)
+
+
+def test_simulate_with_gaps_records_the_same_observables():
+    """simulate(state="gaps") reads positions off the gaps and the centre of mass: its
+    snapshots, density modes and time series equal the position run's over a short
+    stretch (the gas is chaotic, so short: ~2700 collisions)."""
+    kw = dict(rule="approximate", pbeta=PBETA, t_max=100.0, seed=9, damping_time=50.0,
+              snapshot_times=[100.0], density_modes=4, sample_interval=5.0)  # fmt: skip
+    by_positions = simulate(200, **kw)
+    by_gaps = simulate(200, state="gaps", **kw)
+    assert by_gaps.attrs["state"] == "gaps" and by_positions.attrs["state"] == "positions"
+    assert by_gaps.attrs["n_collisions"] == by_positions.attrs["n_collisions"] > 2000
+    for name in ("position", "velocity", "bath_temperature"):
+        np.testing.assert_allclose(by_gaps[name], by_positions[name], rtol=1e-9, atol=1e-9)
+    np.testing.assert_allclose(by_gaps.density_modes, by_positions.density_modes, atol=1e-7)
+    np.testing.assert_allclose(by_gaps.kinetic_energy, by_positions.kinetic_energy, rtol=1e-9)
+    with pytest.raises(ValueError, match="state must be"):
+        simulate(200, rule="constant", t_max=1.0, seed=1, state="velocities")
 
 
 def test_elastic_equal_masses_exchange_velocities():

@@ -11,12 +11,14 @@ Each seed takes about 5 min on one core at the default N = 10⁴, t = 10⁵.
 """
 
 import argparse
+from pathlib import Path
 
 import numba
 import numpy as np
 import xarray as xr
 
 from restitution.gas import intermediate_scattering_function, simulate
+from restitution.gas.benchmark import DEFAULT_PBETA
 from restitution.gas.brillouin import adiabatic_sound_speed, fit_sound_modes, sound_speed
 from restitution.io import read_dataset
 from restitution.rods.fit import pbeta_spec
@@ -35,16 +37,19 @@ def main(argv=None):
     parser.add_argument(
         "--save-fkt",
         metavar="PATH",
-        help="write F(k, t)/S(k) of the lowest modes of every seed here (.nc)",
+        help="write F(k, t)/S(k) of the lowest modes and S(k) of all of every seed here (.nc)",
     )
     parser.add_argument(
         "--save-modes", type=int, default=8, help="how many of the lowest modes --save-fkt keeps"
     )
     args = parser.parse_args(argv)
     numba.set_num_threads(1)
-    fit = read_dataset(args.fit)
-    gamma = fit.attrs["gamma"]
-    pbeta = pbeta_spec(fit, args.form)
+    if Path(args.fit).exists():
+        fit = read_dataset(args.fit)
+        gamma, pbeta = fit.attrs["gamma"], pbeta_spec(fit, args.form)
+    else:  # the default run's thesis-form fit (γ = 4/5)
+        print(f"{args.fit} not found: using restitution.gas.benchmark.DEFAULT_PBETA")
+        gamma, pbeta = "4/5", dict(DEFAULT_PBETA)
     speeds, exponents, saved = [], [], []
     for seed in args.seeds:
         ds = simulate(args.n_particles, rule="approximate", gamma=gamma, pbeta=pbeta,
@@ -56,7 +61,9 @@ def main(argv=None):
         fkt = intermediate_scattering_function(ds)
         if args.save_fkt:
             low = fkt.isel(k=slice(0, args.save_modes))
-            saved.append((low / low.isel(lag=0)).expand_dims(seed=[seed]))
+            one = (low / low.isel(lag=0)).to_dataset(name="normalised_fkt")
+            one["static_structure_factor"] = fkt.isel(lag=0, drop=True)
+            saved.append(one.expand_dims(seed=[seed]))
         fits = fit_sound_modes(fkt, speed_guess=c_ad)
         r = sound_speed(fits, k_max=args.k_max, min_periods=10.0)
         speeds.append(r["speed"])
@@ -66,8 +73,9 @@ def main(argv=None):
               f"width exponent {r['width_exponent']:.3f} ± {r['width_exponent_err']:.3f}",
               flush=True)  # fmt: skip
     if args.save_fkt:
-        out = xr.concat(saved, "seed").to_dataset(name="normalised_fkt")
+        out = xr.concat(saved, "seed")
         out["normalised_fkt"].attrs = {"units": "1", "long_name": "F(k, t) / S(k)"}
+        out["static_structure_factor"].attrs = {"units": "1", "long_name": "S(k) = F(k, 0)"}
         out.attrs = {"n_particles": args.n_particles, "t_max": args.t_max,
                      "n_modes": args.n_modes, "gamma": str(gamma)}  # fmt: skip
         out.to_netcdf(args.save_fkt)

@@ -33,7 +33,7 @@ gas:
   runs:
     exact_small:       {rule: exact, n_particles: 20, t_max: 20.0, initial: cold,
                         snapshot_times: [10.0]}
-    constant_small:    {rule: constant, n_particles: 200, t_max: 200.0, initial: cold}
+    constant_small:    {rule: constant, n_particles: 200, t_max: 200.0, initial: cold, state: gaps}
     approximate_small: {rule: approximate, n_particles: 200, t_max: 200.0, initial: cold,
                         snapshot_times: [100.0]}
     damped_small:      {rule: approximate, n_particles: 100, t_max: 100.0, initial: cold,

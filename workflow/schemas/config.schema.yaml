@@ -534,6 +534,13 @@ $defs:
         type: array
         items: {type: number, minimum: 0}
         description: Times at which the full state is stored.
+      state:
+        type: string
+        enum: [positions, gaps]
+        description: >
+          What the event loop holds per rod (restitution.gas.simulate): positions (default),
+          or gaps, which follow contracting clusters below the float spacing of the
+          positions, so that a collapse is told from round-off.
   gammas:
     type: array
     minItems: 1

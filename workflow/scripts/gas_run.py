@@ -21,6 +21,7 @@ ds = simulate(
     gamma=gas["gamma"], n_modes=spec["n_modes"], epsilon=spec.get("epsilon"), pbeta=pbeta,
     damping_time=spec.get("damping_time"), initial=spec["initial"],
     snapshot_times=spec.get("snapshot_times", ()), exact_resolution=gas["exact_resolution"],
+    state=spec.get("state", "positions"),
 )  # fmt: skip
 if pbeta is not None:
     # Where in beta the collisions happened, against where the form fits the Monte-Carlo.

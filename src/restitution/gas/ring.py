@@ -97,10 +97,11 @@ def _pair_time(i, n, length, state, now, gaps):
     """Collision time of the pair (i, i+1 mod n) seen from ``now`` (inf if separating),
     and whether the pair, approaching, was found out of order.
 
-    Exact arithmetic never puts approaching particles out of order; rounding of
-    positions near a float spacing does. Such a gap counts as zero (the collision is
-    now), and the event loop counts these as a loss of precision. With ``gaps`` the
-    state holds gaps, not positions (:func:`to_gaps`).
+    Exact arithmetic never puts approaching particles out of order, nor (but for
+    simultaneous collisions, of measure zero) at zero distance; rounding of positions near
+    a float spacing does both. Such a gap counts as zero (the collision is now), and the
+    event loop counts these as a loss of precision. With ``gaps`` the state holds gaps,
+    not positions (:func:`to_gaps`), and only a negative gap is round-off.
     """
     j = i + 1 if i + 1 < n else 0
     rel = state[i, V] - state[j, V]
@@ -114,7 +115,10 @@ def _pair_time(i, n, length, state, now, gaps):
         if j == 0:
             xj += length
         gap = xj - xi
-    if gap < 0.0:
+    # Positions: a zero gap is round-off too. Gaps: a zero gap of an approaching pair also
+    # arises once collisions come faster than the float spacing of the time (the pair
+    # has not moved since its last collision): a diverging rate, which is the collapse.
+    if gap < 0.0 or (gap == 0.0 and not gaps):
         return now, True
     return now + gap / rel, False
 
@@ -234,8 +238,9 @@ def _event_loop(ring, queue, rule, rules, progress, t_stop, gaps):
 
     Every ``progress.collapse_window`` collisions the time advanced is compared
     with the time: if it is below 1e-12 of it, the collision rate has diverged: an
-    inelastic collapse (ch. 3.2.2), or PRECISION_LIMIT if round-off put approaching
-    pairs out of order in more than 1 % of those collisions. Returns the status.
+    inelastic collapse (ch. 3.2.2), or PRECISION_LIMIT if more than 1 % of those
+    collisions met approaching pairs that round-off had put at zero distance or out of
+    order. Returns the status.
     """
     state, masses, length = ring.state, ring.masses, ring.length
     n_modes, damping_rate = ring.n_modes, ring.damping_rate

@@ -29,7 +29,16 @@ from ..rods.grid import BASE_RESOLUTION
 from ..rods.ratios import parse_gamma
 from . import observables
 from .queue import EventQueue, tree_arrays
-from .ring import COLLAPSE, COLLISION_LIMIT, PRECISION_LIMIT, Progress, Ring, init_queue, run_events
+from .ring import (
+    COLLAPSE,
+    COLLISION_LIMIT,
+    PRECISION_LIMIT,
+    Progress,
+    Ring,
+    init_queue,
+    run_events,
+    to_gaps,
+)
 from .rules import RULES, CollisionRules, collision_rules
 
 __all__ = ["DEFAULT_N_MODES", "GasRun", "accumulate_density_modes", "prepare_run", "simulate"]
@@ -180,6 +189,7 @@ def prepare_run(n_particles, *, rule, seed, gamma="4/5", n_modes=DEFAULT_N_MODES
         "table_max_cdf_error": np.nan if table is None else table.max_cdf_error,
         "pbeta": "" if pbeta is None else repr(dict(pbeta)),
         "exact_resolution": int(exact_resolution) if rule == "exact" else 0,
+        "state": "positions",  # simulate(state="gaps") converts after this
     }
     energy0 = 0.5 * np.sum(mass * v**2) + n_modes * np.sum(bath)
     return GasRun(ring, queue, RULES[rule], rules, progress, table, mass, float(energy0), settings)
@@ -236,11 +246,33 @@ class _Trace(NamedTuple):
     wall_time_s: float
 
 
-def _drive(run, schedule, log_every_s):
-    """Run the event loop from one observation time to the next and record the observables."""
+class _Frame(NamedTuple):
+    """How to read positions off a ring whose state holds gaps (:func:`ring.to_gaps`):
+    the centre of mass moves uniformly (momentum is conserved), so it fixes the
+    translation that the gaps leave open."""
+
+    centre: float
+    velocity: float
+
+
+def _positions(run, t, frame):
+    """Positions at t (positions, or gaps and ``frame``); baths are not touched."""
+    state = run.ring.state
+    x, last, v = state[:, 0], state[:, 1], state[:, 2]
+    if frame is None:
+        return x + v * (t - last)
+    gaps = x - (v - np.roll(v, -1)) * (t - np.maximum(last, np.roll(last, -1)))
+    pos = np.r_[0.0, np.cumsum(gaps[:-1])]
+    return pos + frame.centre + frame.velocity * t - np.sum(run.mass * pos) / run.mass.sum()
+
+
+def _drive(run, schedule, log_every_s, frame=None):
+    """Run the event loop from one observation time to the next and record the observables
+    (``frame``: the state holds gaps, :class:`_Frame`)."""
     ring, progress = run.ring, run.progress
     state, length, damping_rate = ring.state, ring.length, ring.damping_rate
     mass = run.mass
+    gaps = frame is not None
     all_times = np.unique(np.concatenate([schedule.observed, schedule.mode_times]))
     observed_set = set(schedule.observed.tolist())
     snapshot_set = set(schedule.snapshots.tolist())
@@ -254,7 +286,8 @@ def _drive(run, schedule, log_every_s):
     wall0 = last_log = _time.perf_counter()
     reached = -1.0  # the last time the run got to
     for t_out in all_times:
-        code = run_events(ring, run.queue, run.rule, run.rules, progress, float(t_out))
+        code = run_events(ring, run.queue, run.rule, run.rules, progress, float(t_out),
+                          gaps=gaps)  # fmt: skip
         if code in (COLLAPSE, PRECISION_LIMIT):
             status = "inelastic_collapse" if code == COLLAPSE else "precision_limit"
             collapse_time = float(clock[0])
@@ -265,13 +298,18 @@ def _drive(run, schedule, log_every_s):
             break
         reached = t_out
         if t_out in mode_index:
-            accumulate_density_modes(state, float(t_out), length, modes[mode_index[t_out]])
+            frozen = state
+            if gaps:  # positions at t_out, frozen there
+                frozen = np.zeros_like(state)
+                frozen[:, 0] = _positions(run, float(t_out), frame)
+                frozen[:, 1] = t_out
+            accumulate_density_modes(frozen, float(t_out), length, modes[mode_index[t_out]])
         if t_out not in observed_set:
             continue
         # State at t_out (positions and baths advanced from each particle's last collision).
-        x, last, v, bath = state.T
+        _, last, v, bath = state.T
         dt = t_out - last
-        pos = x + v * dt
+        pos = _positions(run, float(t_out), frame)
         baths = bath * np.exp(-damping_rate * dt) if damping_rate else bath
         recorded.append(t_out)
         series["kinetic_energy"].append(0.5 * np.sum(mass * v**2))
@@ -297,7 +335,7 @@ def _drive(run, schedule, log_every_s):
 
 #: Settings of :func:`prepare_run` that the dataset records as attributes as they are.
 _RECORDED_SETTINGS = ("rule", "gamma", "n_particles", "n_modes", "epsilon", "damping_time",
-                      "initial")  # fmt: skip
+                      "initial", "state")  # fmt: skip
 
 
 def _assemble(run, schedule, trace):
@@ -395,7 +433,7 @@ def simulate(n_particles, *, rule, t_max, seed, gamma="4/5", n_modes=DEFAULT_N_M
              epsilon=None, pbeta=None, damping_time=None, initial="cold", snapshot_times=(),
              n_log_times=100, n_linear_times=100, max_collisions=10**12,
              exact_resolution=BASE_RESOLUTION, density_modes=0, sample_interval=None,
-             log_every_s=10.0):  # fmt: skip
+             log_every_s=10.0, state="positions"):  # fmt: skip
     """Simulate N vibrating rods on a ring (thesis ch. 3).
 
     Parameters
@@ -444,6 +482,12 @@ def simulate(n_particles, *, rule, t_max, seed, gamma="4/5", n_modes=DEFAULT_N_M
     log_every_s : float
         Seconds between progress lines (time reached, rate, time left) in the
         ``restitution.gas.simulation`` logger.
+    state : {"positions", "gaps"}
+        What the event loop holds per particle: its position, or its gap to the right
+        neighbour (:func:`restitution.gas.ring.to_gaps`). Positions near x are rounded to
+        ~1e-16 x, so a cluster's gaps below that round to zero; gaps are rounded relative
+        to themselves. Use "gaps" where clusters contract (a collapse, damped rods);
+        the observables are the same (positions from the gaps and the centre of mass).
 
     Returns
     -------
@@ -454,15 +498,27 @@ def simulate(n_particles, *, rule, t_max, seed, gamma="4/5", n_modes=DEFAULT_N_M
         observables; attributes ``status``, ``n_collisions``, ``energy_drift``,
         ``wall_time_s``, ``collapse_time``. ``status`` is "completed",
         "collision_limit", "inelastic_collapse" (the collision rate diverged), or
-        "precision_limit" (it diverged because round-off put approaching particles out
-        of order: gaps at the floating-point spacing, not a physical collapse).
+        "precision_limit" (it diverged at approaching pairs whose gaps round-off made
+        zero or negative: the floating-point floor, not a decision on a physical
+        collapse; with ``state="positions"`` every collapse ends there, with
+        ``state="gaps"`` only a round-off one does).
     """
+    if state not in ("positions", "gaps"):
+        raise ValueError(f"state must be 'positions' or 'gaps' (got {state!r})")
     schedule = _schedule(t_max, snapshot_times, n_log_times, n_linear_times, density_modes,
                          sample_interval)  # fmt: skip
     run = prepare_run(n_particles, rule=rule, seed=seed, gamma=gamma, n_modes=n_modes,
                       epsilon=epsilon, pbeta=pbeta, damping_time=damping_time, initial=initial,
                       max_collisions=max_collisions, exact_resolution=exact_resolution)  # fmt: skip
-    trace = _drive(run, schedule, log_every_s)
+    frame = None
+    if state == "gaps":
+        x, v = run.ring.state[:, 0], run.ring.state[:, 2]
+        frame = _Frame(float(np.sum(run.mass * x) / run.mass.sum()),
+                       float(np.sum(run.mass * v) / run.mass.sum()))  # fmt: skip
+        to_gaps(run.ring, 0.0)
+        init_queue(run.ring, run.queue, 0.0, gaps=True)
+    run.settings["state"] = state
+    trace = _drive(run, schedule, log_every_s, frame)
     return _assemble(run, schedule, trace)
 
 
