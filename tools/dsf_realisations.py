@@ -62,7 +62,7 @@ def main(argv=None):
         if args.save_fkt:
             low = fkt.isel(k=slice(0, args.save_modes))
             one = (low / low.isel(lag=0)).to_dataset(name="normalised_fkt")
-            one["static_structure_factor"] = fkt.isel(lag=0, drop=True)
+            one["static_structure_factor"] = fkt.isel(lag=0, drop=True).rename(k="k_all")
             saved.append(one.expand_dims(seed=[seed]))
         fits = fit_sound_modes(fkt, speed_guess=c_ad)
         r = sound_speed(fits, k_max=args.k_max, min_periods=10.0)
