@@ -34,6 +34,7 @@ from restitution.gas.ring import (
     COLLISION_LIMIT,
     PRECISION_LIMIT,
     RUNNING,
+    gaps_at,
     init_queue,
     run_events,
     to_gaps,
@@ -57,12 +58,7 @@ GAPS = False
 
 def _gaps_at(run, now):
     """Every gap (i, i + 1) at ``now``, in either representation."""
-    s = run.ring.state
-    if GAPS:
-        rel = s[:, V] - np.roll(s[:, V], -1)
-        return s[:, X] - rel * (now - np.maximum(s[:, LAST], np.roll(s[:, LAST], -1)))
-    pos = s[:, X] + s[:, V] * (now - s[:, LAST])
-    return np.diff(np.r_[pos, pos[0] + run.ring.length])
+    return gaps_at(run.ring, now, gaps=GAPS)
 
 
 def _spacing(run, now, idx):

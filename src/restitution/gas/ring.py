@@ -45,6 +45,7 @@ __all__ = [
     "RUNNING",
     "Progress",
     "Ring",
+    "gaps_at",
     "init_queue",
     "run_events",
     "run_events_scan",
@@ -137,13 +138,21 @@ def init_queue(ring: Ring, queue: EventQueue, now: float = 0.0, *, gaps: bool = 
     _init_queue(ring.state, ring.length, now, queue.times, queue.tree, queue.size, bool(gaps))
 
 
-def _to_now(ring: Ring, now: float) -> np.ndarray:
-    """Positions at ``now``; baths decayed to ``now`` and every clock set to it."""
+def gaps_at(ring: Ring, now: float, *, gaps: bool = False) -> np.ndarray:
+    """Every gap (i, i + 1 mod N) at ``now``, the last across the ring; ``gaps``: the state
+    holds gaps (:func:`to_gaps`), each at the later of its two particles' last collisions."""
+    x, last, v = ring.state[:, X], ring.state[:, LAST], ring.state[:, V]
+    if gaps:
+        return x - (v - np.roll(v, -1)) * (now - np.maximum(last, np.roll(last, -1)))
+    positions = x + v * (now - last)
+    return np.diff(np.r_[positions, positions[0] + ring.length])
+
+
+def _clocks_to(ring: Ring, now: float) -> None:
+    """Baths decayed to ``now`` and every particle's clock set to it."""
     state = ring.state
-    positions = state[:, X] + state[:, V] * (now - state[:, LAST])
     state[:, BATH] *= np.exp(-ring.damping_rate * (now - state[:, LAST]))
     state[:, LAST] = now
-    return positions
 
 
 def to_gaps(ring: Ring, now: float) -> None:
@@ -156,18 +165,16 @@ def to_gaps(ring: Ring, now: float) -> None:
     relative to itself, and translations do not enter at all. Run with ``gaps=True``
     (:func:`init_queue`, :func:`run_events`) and back with :func:`to_positions`.
     """
-    x = _to_now(ring, now)
-    ring.state[:, X] = np.diff(np.r_[x, x[0] + ring.length])
+    g = gaps_at(ring, now)
+    _clocks_to(ring, now)
+    ring.state[:, X] = g
 
 
 def to_positions(ring: Ring, now: float, origin: float = 0.0) -> None:
     """Undo :func:`to_gaps` at ``now``, in place, with particle 0 at ``origin``."""
-    state = ring.state
-    n = state.shape[0]
-    gaps = state[:, X] - (state[:, V] - np.roll(state[:, V], -1)) * (
-        now - np.maximum(state[:, LAST], np.roll(state[:, LAST], -1)))  # fmt: skip
-    _to_now(ring, now)
-    state[:, X] = origin + np.r_[0.0, np.cumsum(gaps[: n - 1])]
+    g = gaps_at(ring, now, gaps=True)
+    _clocks_to(ring, now)
+    ring.state[:, X] = origin + np.r_[0.0, np.cumsum(g[:-1])]
 
 
 @numba.njit(cache=True, nogil=True, inline="always")

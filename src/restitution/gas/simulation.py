@@ -35,6 +35,7 @@ from .ring import (
     PRECISION_LIMIT,
     Progress,
     Ring,
+    gaps_at,
     init_queue,
     run_events,
     to_gaps,
@@ -258,11 +259,9 @@ class _Frame(NamedTuple):
 def _positions(run, t, frame):
     """Positions at t (positions, or gaps and ``frame``); baths are not touched."""
     state = run.ring.state
-    x, last, v = state[:, 0], state[:, 1], state[:, 2]
     if frame is None:
-        return x + v * (t - last)
-    gaps = x - (v - np.roll(v, -1)) * (t - np.maximum(last, np.roll(last, -1)))
-    pos = np.r_[0.0, np.cumsum(gaps[:-1])]
+        return state[:, 0] + state[:, 2] * (t - state[:, 1])
+    pos = np.r_[0.0, np.cumsum(gaps_at(run.ring, t, gaps=True)[:-1])]
     return pos + frame.centre + frame.velocity * t - np.sum(run.mass * pos) / run.mass.sum()
 
 
