@@ -297,43 +297,25 @@ def _event_loop(ring, queue, rule, rules, progress, t_stop, gaps):
             clock[1] = tc
 
 
-# One compiled loop per rule and representation: both are constants inside each, so the
-# compiler drops the other rules' code, which otherwise costs most of the time of a
-# collision.
+# One compiled loop per rule: the rule is a constant inside each, so the compiler drops the
+# other rules' code, which otherwise costs most of the time of a collision. The
+# representation is an argument: its branches are a few operations.
 @numba.njit(cache=True, nogil=True)
-def _run_constant(ring, queue, rules, progress, t_stop):
-    return _event_loop(ring, queue, 0, rules, progress, t_stop, False)
-
-
-@numba.njit(cache=True, nogil=True)
-def _run_approximate(ring, queue, rules, progress, t_stop):
-    return _event_loop(ring, queue, 1, rules, progress, t_stop, False)
+def _run_constant(ring, queue, rules, progress, t_stop, gaps):
+    return _event_loop(ring, queue, 0, rules, progress, t_stop, gaps)
 
 
 @numba.njit(cache=True, nogil=True)
-def _run_exact(ring, queue, rules, progress, t_stop):
-    return _event_loop(ring, queue, 2, rules, progress, t_stop, False)
+def _run_approximate(ring, queue, rules, progress, t_stop, gaps):
+    return _event_loop(ring, queue, 1, rules, progress, t_stop, gaps)
 
 
 @numba.njit(cache=True, nogil=True)
-def _run_constant_gaps(ring, queue, rules, progress, t_stop):
-    return _event_loop(ring, queue, 0, rules, progress, t_stop, True)
+def _run_exact(ring, queue, rules, progress, t_stop, gaps):
+    return _event_loop(ring, queue, 2, rules, progress, t_stop, gaps)
 
 
-@numba.njit(cache=True, nogil=True)
-def _run_approximate_gaps(ring, queue, rules, progress, t_stop):
-    return _event_loop(ring, queue, 1, rules, progress, t_stop, True)
-
-
-@numba.njit(cache=True, nogil=True)
-def _run_exact_gaps(ring, queue, rules, progress, t_stop):
-    return _event_loop(ring, queue, 2, rules, progress, t_stop, True)
-
-
-_LOOPS = {  # by (rules.RULES, gaps)
-    (0, False): _run_constant, (1, False): _run_approximate, (2, False): _run_exact,
-    (0, True): _run_constant_gaps, (1, True): _run_approximate_gaps, (2, True): _run_exact_gaps,
-}  # fmt: skip
+_LOOPS = (_run_constant, _run_approximate, _run_exact)  # indexed by rules.RULES
 
 
 def run_events(ring: Ring, queue: EventQueue, rule: int, rules: CollisionRules,
@@ -347,7 +329,7 @@ def run_events(ring: Ring, queue: EventQueue, rule: int, rules: CollisionRules,
     """
     if queue.size < ring.state.shape[0] or queue.times.shape != (2 * queue.size,):
         raise ValueError("queue must come from queue.tree_arrays(n_particles)")
-    return _LOOPS[rule, bool(gaps)](ring, queue, rules, progress, float(t_stop))
+    return _LOOPS[rule](ring, queue, rules, progress, float(t_stop), bool(gaps))
 
 
 @numba.njit(cache=True, nogil=True)
