@@ -218,3 +218,18 @@ def test_certified_root_of_the_concave_quartic_bound():
         grid = np.linspace(0.0, s, 2001)
         assert np.all(np.polyval(coeffs, grid) >= -1e-12 * c0)
         assert 0.95 * first * (1 - 1e-9) <= s <= first * (1 + 1e-9)
+
+
+def test_direct_baseline_sums_the_gap_and_three_derivatives():
+    # The benchmark's same-process baseline must compute what the kernel computes:
+    # Re Σ (iω)^q c e^{iωt} for q = 0..3, here summed over q as it returns them.
+    from restitution.rods.modes_benchmark import _direct_sums
+
+    rng = np.random.default_rng(5)
+    omega = rng.uniform(0.5, 40.0, 37)
+    c = rng.standard_normal(37) + 1j * rng.standard_normal(37)
+    t = 0.731
+    phase = c * np.exp(1j * omega * t)
+    expected = sum(np.real(np.sum((1j * omega) ** q * phase)) for q in range(4))
+    got = _direct_sums(c.real.copy(), c.imag.copy(), omega, np.array([t]))
+    assert got == pytest.approx(expected, rel=1e-12)

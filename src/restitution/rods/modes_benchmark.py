@@ -18,13 +18,14 @@ from __future__ import annotations
 
 import time
 
+import numba
 import numpy as np
 import xarray as xr
 from scipy import stats
 
 from .modes import collide_modes, rod_modes
 
-__all__ = ["benchmark_fixed_step", "benchmark_modes", "fastest_period"]
+__all__ = ["benchmark_fixed_step", "benchmark_modes", "direct_evaluation_time", "fastest_period"]
 
 _ONE = {"units": "1"}
 
@@ -33,6 +34,48 @@ def fastest_period(gamma, n_modes):
     """Period of the fastest mode, Γ₁/N_mod (the shorter rod's mode N_mod; units l/c)."""
     modes = rod_modes(gamma, n_modes)
     return 2 * np.pi / (modes.fundamental_short * n_modes)
+
+
+@numba.njit(cache=True, nogil=True)
+def _direct_sums(c_re, c_im, omega, times):
+    """The baseline the kernel's phase recurrences replace: V and its first three
+    derivatives, Re Σ (iω)^q c e^{iωt}, with one cosine and one sine per mode and time.
+    Returns the sum over ``times`` of V + V̇ + V̈ + V⃛ (so that nothing is optimised
+    away)."""
+    total = 0.0
+    for t in times:
+        v0 = v1 = v2 = v3 = 0.0
+        for j in range(omega.size):
+            w = omega[j]
+            cs, sn = np.cos(w * t), np.sin(w * t)
+            re = c_re[j] * cs - c_im[j] * sn  # Re c e^{iωt}
+            im = c_re[j] * sn + c_im[j] * cs  # Im c e^{iωt}
+            v0 += re
+            v1 -= w * im
+            v2 -= w * w * re
+            v3 += w * w * w * im
+        total += v0 + v1 + v2 + v3
+    return total
+
+
+def direct_evaluation_time(gamma, n_modes, *, seed=0, evaluations=20_000):
+    """Wall time (s) of one evaluation of the gap and three derivatives over both rods'
+    modes by direct cosines and sines (:func:`_direct_sums`), best of three: the
+    same-process baseline against which the kernel's cost is quoted, so that the speed
+    is a ratio that does not depend on the machine's speed that hour."""
+    modes = rod_modes(gamma, n_modes)
+    rng = np.random.default_rng(seed)
+    omega = np.concatenate([modes.omega_short.ravel()[:n_modes],
+                            modes.omega_long.ravel()[:n_modes]])  # fmt: skip
+    c_re, c_im = rng.standard_normal((2, omega.size)) / np.maximum(omega, 1.0)
+    times = rng.uniform(0.0, 2.0, evaluations)
+    _direct_sums(c_re, c_im, omega, times[:2])  # compile
+    best = np.inf
+    for _ in range(3):
+        t0 = time.perf_counter()
+        _direct_sums(c_re, c_im, omega, times)
+        best = min(best, time.perf_counter() - t0)
+    return best / evaluations
 
 
 def _timed(gamma, n_modes, beta, *, seed, min_seconds, repeats=5, **kwargs):
@@ -62,22 +105,27 @@ def benchmark_modes(gamma, beta, n_modes, *, seed=0, min_seconds=2.0, log=None):
 
     Returns a Dataset over ``n_modes``: collisions per second on one thread (best and
     median of five batches on distinct seeds, :func:`_timed`), gap
-    evaluations and δ-collisions per collision, and the wall time per evaluation and
-    mode; attributes ``cost_exponent`` (and its error): the slope of log(cost) against
-    log N_mod over N_mod ≥ 64, and of the evaluations and δ-collisions likewise.
+    evaluations and δ-collisions per collision, the wall time per evaluation and
+    mode, and the cost of one collision in units of one direct evaluation timed in the
+    same process (:func:`direct_evaluation_time`; a ratio, so comparable between
+    machines and hours); attributes ``cost_exponent`` (and its error): the slope of
+    log(cost) against log N_mod over N_mod ≥ 64, and of the evaluations and δ-collisions
+    likewise.
     """
     rows = []
     for n in n_modes:
         rate, median, ds = _timed(gamma, int(n), beta, seed=seed, min_seconds=min_seconds)
+        direct = direct_evaluation_time(gamma, int(n), seed=seed) if n > 0 else np.nan
         evaluations = float(ds.evaluations.mean())
         rows.append((rate, median, evaluations, float(ds.n_contacts.mean()),
-                     1e9 / (rate * evaluations * 2 * max(int(n), 1))))  # fmt: skip
+                     1e9 / (rate * evaluations * 2 * max(int(n), 1)), 1e9 * direct,
+                     1 / (median * direct)))  # fmt: skip
         if log is not None:
             log(f"N_mod = {n}: {rate:.4g} collisions/s (median {median:.4g}), "
                 f"{evaluations:.4g} evaluations, {rows[-1][3]:.4g} delta-collisions per "
-                "collision")  # fmt: skip
+                f"collision; one collision costs {rows[-1][6]:.4g} direct evaluations")  # fmt: skip
     columns = (np.array(c) for c in zip(*rows, strict=True))
-    rate, median, evaluations, contacts, per_mode = columns
+    rate, median, evaluations, contacts, per_mode, direct, relative = columns
     n = np.asarray(n_modes, dtype=float)
     attrs = {"gamma": str(gamma), "beta": float(beta)}
     big = n >= 64
@@ -98,6 +146,11 @@ def benchmark_modes(gamma, beta, n_modes, *, seed=0, min_seconds=2.0, log=None):
                 "delta-collisions per collision"}),
             "time_per_mode_evaluation": ("n_modes", per_mode, {"units": "ns", "long_name":
                 "wall time per evaluation and mode (both rods counted)"}),
+            "direct_evaluation_time": ("n_modes", direct, {"units": "ns", "long_name":
+                "wall time of one direct (cos/sin per mode) evaluation of the gap and "
+                "three derivatives, both rods, same process"}),
+            "cost_in_direct_evaluations": ("n_modes", relative, _ONE | {"long_name":
+                "median wall time per collision / direct evaluation time"}),
         },
         coords={"n_modes": ("n_modes", np.asarray(n_modes, dtype=np.int64), _ONE | {
             "long_name": "N_mod, modes per rod"})},
