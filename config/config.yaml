@@ -147,3 +147,20 @@ spheres:
     # 1 - eps^2 against R2/R1 (one material, head-on); the larger sphere's modes up to
     # omega_max (R2/R1 + 1)/2 in its own units: its mode set takes 24 s at R2/R1 = 20
     size_ratio: {v: 0.1, omega_max: 10.0, ratios: [1.0, 1.5, 2.0, 3.0, 5.0, 7.0, 10.0, 20.0]}
+
+sound_peaks:
+  # Beyond the thesis (ch. 3.5): equilibrium correlations of the normal modes against
+  # nonlinear fluctuating hydrodynamics (KPZ; restitution.gas.sound_peaks,
+  # docs/sound-peaks.md). Each system is a gas rule and length ratio: the elastic
+  # alternating-mass hard-point gas ("constant" with epsilon 1; masses 4/3 and 4 at
+  # gamma 1/3, the Mendl-Spohn testbed). One job per realisation: at these sizes
+  # 4e8 collisions, about 90 s each on one core.
+  systems:
+    hard_point: {rule: constant, gamma: "1/3", epsilon: 1.0}
+  n_particles: 100000
+  t_max: 1.0e+4          # each run; every pair of observations a lag apart is an origin
+  spacing: 250.0         # between observations; lags are multiples of it
+  lags: [250.0, 500.0, 1000.0, 2000.0, 4000.0, 8000.0]
+  bin_width: 4.0         # of the fields, units L/N
+  realisations: 8
+  window: 5.0            # the peak's window, in KPZ widths sqrt(0.510523) (lambda_s tau)^(2/3)

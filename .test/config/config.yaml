@@ -82,3 +82,14 @@ spheres:
   quasi_static: {v: [0.02, 0.1], omega_max: [8, 10, 12]}
   first_order: {v: [0.01, 0.1], omega_max: [6, 10], points: 501, stiffness: [1.0, 1.5], stiffness_omega_max: 6,
                 size_ratio: {v: 0.1, omega_max: 5.0, ratios: [1.0, 2.0, 3.0]}}
+
+sound_peaks:
+  systems:
+    hard_point: {rule: constant, gamma: "1/3", epsilon: 1.0}
+  n_particles: 2000
+  t_max: 200.0
+  spacing: 10.0
+  lags: [20.0, 50.0, 100.0]
+  bin_width: 2.0
+  realisations: 2
+  window: 5.0

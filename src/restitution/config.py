@@ -73,6 +73,8 @@ def check_config(config: Mapping[str, Any]) -> None:
             _fail(
                 "spheres.fig_5_1.m", f"{fig['m']} must lie in [-n, n] = [{-fig['n']}, {fig['n']}]"
             )
+    if "sound_peaks" in config:
+        _check_sound_peaks(config["sound_peaks"])
     if "gas" in config:
         _check_gas(config["gas"])
         ratios = [parse_gamma(g) for g in config.get("pbeta", {}).get("gammas", [])]
@@ -132,6 +134,48 @@ def _check_pbeta(pbeta: Mapping[str, Any]) -> None:
     ratio = _gamma("pbeta.benchmark.small_beta.gamma", small["gamma"])
     if ratio.p == ratio.s:
         _fail("pbeta.benchmark.small_beta.gamma", "gamma = 1 has no grid atom to measure")
+
+
+def _check_sound_peaks(peaks: Mapping[str, Any]) -> None:
+    import math
+
+    from .gas.hydrodynamics import kpz_coupling, normal_modes
+    from .gas.simulation import DEFAULT_N_MODES
+
+    n = peaks["n_particles"]
+    if n % 2:
+        _fail("sound_peaks.n_particles", f"{n} must be even (rod types alternate)")
+    bins = n / peaks["bin_width"]
+    if abs(bins - round(bins)) > 1e-9 or round(bins) % 2:
+        _fail("sound_peaks.bin_width", f"{peaks['bin_width']} must divide n_particles = {n} "
+              "into an even number of bins")  # fmt: skip
+    steps = peaks["t_max"] / peaks["spacing"]
+    if abs(steps - round(steps)) > 1e-9:
+        _fail("sound_peaks.t_max", f"{peaks['t_max']} must be a multiple of spacing")
+    for i, lag in enumerate(peaks["lags"]):
+        k = lag / peaks["spacing"]
+        if abs(k - round(k)) > 1e-9 or lag > peaks["t_max"]:
+            _fail(f"sound_peaks.lags[{i}]", f"{lag} must be a multiple of spacing = "
+                  f"{peaks['spacing']} and at most t_max = {peaks['t_max']}")  # fmt: skip
+    for name, spec in peaks["systems"].items():
+        key = f"sound_peaks.systems.{name}"
+        ratio = _gamma(f"{key}.gamma", spec["gamma"])
+        if spec["rule"] == "constant" and spec.get("epsilon", 1.0) != 1.0:
+            _fail(f"{key}.epsilon", "only epsilon = 1 (elastic) has an equilibrium to correlate")
+        if spec["rule"] != "constant" and ratio.p == ratio.s:
+            _fail(f"{key}.gamma", "gamma = 1 makes every collision elastic; use p < s")
+        heat_capacity = (
+            0.5 if spec["rule"] == "constant" else 0.5 + spec.get("n_modes", DEFAULT_N_MODES)
+        )
+        modes = normal_modes(0.5 * (ratio.period_short + ratio.period_long), 1.0, 1.0,
+                             heat_capacity)  # fmt: skip
+        lag = max(peaks["lags"])
+        width = math.sqrt(0.510523) * (kpz_coupling(modes) * lag) ** (2 / 3)
+        reach = modes.speeds[2] * lag + peaks["window"] * width
+        if reach > n / 2:
+            _fail("sound_peaks.lags", f"the largest lag {lag} carries the sound peak of {name} "
+                  f"and its window to {reach:.0f} > L/2 = {n / 2:g}, where the two peaks "
+                  "meet across the ring; use smaller lags or more particles")  # fmt: skip
 
 
 def _check_rod_modes(rod_modes: Mapping[str, Any]) -> None:

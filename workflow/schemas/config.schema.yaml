@@ -7,7 +7,7 @@ description: >
   here together with its rules file.
 type: object
 additionalProperties: false
-required: [run_name, base_seed, pbeta, gas, dsf, rod_modes, spheres]
+required: [run_name, base_seed, pbeta, gas, dsf, rod_modes, spheres, sound_peaks]
 properties:
   run_name:
     type: string
@@ -254,6 +254,44 @@ properties:
           fit_periods: {type: number, exclusiveMinimum: 0, description: Fitted lag window in sound periods.}
           min_periods: {type: number, minimum: 0, description: Sound periods a run must span for a mode to count.}
           blocks: {type: integer, minimum: 2, description: Blocks of the run for batch-means errors per k.}
+  sound_peaks:
+    type: object
+    description: >
+      Equilibrium correlations of the gas' normal modes against nonlinear fluctuating
+      hydrodynamics (restitution.gas.sound_peaks): one job per system and realisation.
+    additionalProperties: false
+    required: [systems, n_particles, t_max, spacing, lags, bin_width, realisations, window]
+    properties:
+      systems:
+        type: object
+        minProperties: 1
+        propertyNames: {pattern: "^[A-Za-z0-9_]+$"}
+        additionalProperties:
+          type: object
+          additionalProperties: false
+          required: [rule, gamma]
+          properties:
+            rule: {enum: [constant, approximate, exact]}
+            gamma: {type: string, pattern: "^[0-9]+(/[0-9]+)?$"}
+            epsilon:
+              type: number
+              description: The constant rule's epsilon; only 1 (elastic) is an equilibrium.
+            n_modes: {type: integer, minimum: 0}
+      n_particles: {type: integer, minimum: 2, description: "N, even; the ring's length is N."}
+      t_max: {type: number, exclusiveMinimum: 0, description: Length of each run.}
+      spacing: {type: number, exclusiveMinimum: 0, description: Time between observations.}
+      lags:
+        type: array
+        minItems: 2
+        uniqueItems: true
+        items: {type: number, exclusiveMinimum: 0}
+        description: Lags tau, multiples of spacing, at most t_max.
+      bin_width: {type: number, exclusiveMinimum: 0, description: "Field bins, units L/N."}
+      realisations: {type: integer, minimum: 2, description: Independent runs per system.}
+      window:
+        type: number
+        exclusiveMinimum: 0
+        description: Half-width of the peak's window in KPZ widths.
   rod_modes:
     type: object
     description: >

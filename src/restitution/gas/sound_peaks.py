@@ -28,12 +28,14 @@ import time
 
 import numpy as np
 import xarray as xr
+from scipy import optimize, stats
 
 from ..rods.ratios import parse_gamma
 from .hydrodynamics import MODES, NormalModes, kpz_coupling, normal_modes
+from .kpz import kpz_scaling_function
 from .simulation import simulate
 
-__all__ = ["conserved_fields", "mode_correlations", "peak_moments", "sound_peak_run"]
+__all__ = ["collapse", "conserved_fields", "mode_correlations", "peak_moments", "sound_peak_run"]
 
 
 def conserved_fields(position, velocity, mass, length, n_bins, internal_energy=None):
@@ -107,7 +109,8 @@ def mode_correlations(fields, times, lags, modes: NormalModes, length):
             "origins": ("lag", origins, {"units": "1", "long_name": "time origins averaged"}),
         },
         coords={
-            "mode": ("mode", list(MODES)),
+            "mode": ("mode", list(MODES), {"units": "1", "long_name":
+                "normal mode (left-moving sound, heat, right-moving sound)"}),
             "lag": ("lag", np.asarray(lags, dtype=float), {"units": "L sqrt(mu/T0)/N",
                 "long_name": "lag tau"}),
             "x": ("x", x, {"units": "L/N", "long_name": "distance x (bin offsets)"}),
@@ -179,3 +182,136 @@ def sound_peak_run(n_particles, *, gamma, t_max, spacing, lags, n_bins, seed, ru
         "rule": rule, "gamma": str(gamma), "n_particles": int(n_particles),
         "t_max": float(times[-1]), "spacing": float(spacing)})  # fmt: skip
     return out
+
+
+#: ∫ y² f_KPZ(y) dy (Prähofer & Spohn 2004).
+KPZ_VARIANCE = 0.510523
+
+
+def _mirror(values):
+    """values(−x) on the grid x_m = (m − B/2) Δ of :func:`mode_correlations` (B even)."""
+    return np.roll(values[..., ::-1], 1, axis=-1)
+
+
+def _peak_fit(x, s, err, lag, shape, guess):
+    """Least-squares (λ, c) of s ≈ (λτ)^{−2/3} shape((x − cτ)/(λτ)^{2/3}), weights 1/err."""
+
+    def residual(p):
+        scale = (p[0] * lag) ** (2 / 3)
+        return (s - shape((x - p[1] * lag) / scale) / scale) / err
+
+    fit = optimize.least_squares(residual, guess, bounds=([1e-6, 0.0], [np.inf, np.inf]))
+    dof = max(x.size - 2, 1)
+    return fit.x, float(np.sum(fit.fun**2) / dof)
+
+
+def collapse(runs, *, window=5.0, y_max=4.0, n_y=161):
+    """Combine realisations of :func:`sound_peak_run` and hold the sound peak against KPZ.
+
+    The right-moving peak S_+(x, τ) and the mirrored left one S_−(−x, τ) are averaged
+    (parity), then over realisations (errors: their scatter over √M). In the window
+    |x − cτ| ≤ ``window`` σ_KPZ(τ), σ_KPZ² = 0.510523 (λ_s τ)^{4/3}, each lag gives
+    the peak's weight, centre and variance, a least-squares (λ, c) of the KPZ form and
+    of a Gaussian of unit weight (its χ² per degree of freedom against the KPZ one's), and
+    the collapse (λ_s τ)^{2/3} S_+ against y = (x − cτ)/(λ_s τ)^{2/3} with λ_s and c of
+    the theory (no free parameter). The growth of the least-squares width gives the
+    dynamic exponent z, width ∝ τ^{1/z} (KPZ z = 3/2, diffusion z = 2), the exponent of
+    the peak's width in k, Γ ∝ k^z, for a peak of scaling form.
+    """
+    first = runs[0]
+    lam, speed = first.attrs["kpz_coupling"], first.attrs["speed"]
+    x = first.x.values
+    lags = first.lag.values
+    peaks = np.array([0.5 * (r.correlation.sel(mode="sound_right").values
+                             + _mirror(r.correlation.sel(mode="sound_left").values))
+                      for r in runs])  # fmt: skip
+    m = len(runs)
+    mean = peaks.mean(axis=0)
+    error = peaks.std(axis=0, ddof=1) / np.sqrt(m) if m > 1 else np.full_like(mean, np.nan)
+    y = np.linspace(-y_max, y_max, n_y)
+
+    def gaussian(u):
+        return np.exp(-0.5 * u**2 / KPZ_VARIANCE) / np.sqrt(2 * np.pi * KPZ_VARIANCE)
+
+    rows, scaled, scaled_err = [], [], []
+    for i, lag in enumerate(lags):
+        if lag <= 0:
+            rows.append([np.nan] * 14)
+            scaled.append(np.full(n_y, np.nan))
+            scaled_err.append(np.full(n_y, np.nan))
+            continue
+        sigma = np.sqrt(KPZ_VARIANCE) * (lam * lag) ** (2 / 3)
+        inside = np.abs(x - speed * lag) <= window * sigma
+        moments = np.array([peak_moments(p[i], x, speed * lag, window * sigma) for p in peaks])
+        weight, centre, variance = moments.mean(axis=0)
+        moment_err = moments.std(axis=0, ddof=1) / np.sqrt(m) if m > 1 else [np.nan] * 3
+        err = error[i, inside] if m > 1 else np.full(inside.sum(), 1.0)
+        err = np.where(err > 0, err, np.nanmedian(err))
+        (lam_fit, c_fit), chi2 = _peak_fit(x[inside], mean[i, inside], err, lag,
+                                           kpz_scaling_function, [lam, speed])  # fmt: skip
+        (lam_gauss, _), chi2_gauss = _peak_fit(x[inside], mean[i, inside], err, lag, gaussian,
+                                               [lam, speed])  # fmt: skip
+        rows.append([weight, moment_err[0], centre, moment_err[1], variance, moment_err[2],
+                     lam_fit, c_fit, chi2, chi2_gauss, sigma, int(inside.sum()),
+                     np.sqrt(KPZ_VARIANCE) * (lam_fit * lag) ** (2 / 3),
+                     np.sqrt(KPZ_VARIANCE) * (lam_gauss * lag) ** (2 / 3)])  # fmt: skip
+        scale = (lam * lag) ** (2 / 3)
+        u = (x - speed * lag) / scale
+        scaled.append(np.interp(y, u, scale * mean[i]))
+        scaled_err.append(np.interp(y, u, scale * error[i]))
+    rows = np.array(rows, dtype=float)
+    positive = lags > 0
+    # z from the least-squares widths: the window's variance weights the noisy tails by x²
+    fit = stats.linregress(np.log(lags[positive]), np.log(rows[positive, 12]))
+    kpz = kpz_scaling_function(y)
+    deviation = np.array(scaled) - kpz[None, :]
+    length, time_unit = "L/N", "L sqrt(mu/T0)/N"
+    coupling = f"(L/N)^(3/2) / ({time_unit})"
+    columns = [  # name, units, long name
+        ("peak_weight", "1", "weight of the sound peak in the window"),
+        ("peak_weight_err", "1", "its standard error"),
+        ("peak_centre", length, "centre of the sound peak"),
+        ("peak_centre_err", length, "its standard error"),
+        ("peak_variance", f"({length})^2", "variance of the sound peak in the window"),
+        ("peak_variance_err", f"({length})^2", "its standard error"),
+        ("fitted_coupling", coupling, "lambda of the least-squares KPZ form"),
+        ("fitted_speed", "sqrt(T0/mu)", "c of the least-squares KPZ form"),
+        ("chi2_kpz", "1", "chi2 per degree of freedom of the KPZ form"),
+        ("chi2_gaussian", "1", "chi2 per degree of freedom of a Gaussian of unit weight"),
+        ("kpz_width", length, "KPZ width sqrt(0.510523) (lambda_s tau)^(2/3)"),
+        ("window_bins", "1", "bins in the window"),
+        ("fitted_width", length, "standard deviation of the least-squares KPZ form"),
+        ("gaussian_width", length, "standard deviation of the least-squares Gaussian"),
+    ]
+    data = {name: ("lag", rows[:, k], {"units": units, "long_name": long_name})
+            for k, (name, units, long_name) in enumerate(columns)}  # fmt: skip
+    data.update({
+        "correlation": (("lag", "x"), mean, {"units": "N/L", "long_name":
+            "S_+(x, tau), parity- and realisation-averaged"}),
+        "correlation_err": (("lag", "x"), error, {"units": "N/L", "long_name":
+            "its standard error over realisations"}),
+        "scaled": (("lag", "y"), np.array(scaled), {"units": "1", "long_name":
+            "(lambda_s tau)^(2/3) S_+ at y = (x - c tau)/(lambda_s tau)^(2/3)"}),
+        "scaled_err": (("lag", "y"), np.array(scaled_err), {"units": "1", "long_name":
+            "its standard error"}),
+        "kpz": ("y", kpz, {"units": "1", "long_name": "f_KPZ(y) (Praehofer-Spohn)"}),
+        "max_deviation": ("lag", np.nanmax(np.abs(deviation), axis=1), {"units": "1",
+            "long_name": "max |scaled - f_KPZ| over |y| <= y_max"}),
+    })  # fmt: skip
+    return xr.Dataset(
+        data,
+        coords={"lag": first.lag, "x": first.x, "y": ("y", y, {"units": "1",
+                "long_name": "y = (x - c tau)/(lambda_s tau)^(2/3)"})},
+        attrs={
+            "kpz_coupling": lam, "speed": speed, "realisations": m,
+            "width_exponent": float(fit.slope), "width_exponent_err": float(fit.stderr),
+            "dynamic_exponent": float(1 / fit.slope),
+            "dynamic_exponent_err": float(fit.stderr / fit.slope**2),
+            "collisions": int(sum(r.attrs["collisions"] for r in runs)),
+            "wall_time_s": float(sum(r.attrs["wall_time_s"] for r in runs)),
+            "collisions_per_second": float(np.mean([r.attrs["collisions_per_second"]
+                                                    for r in runs])),
+            "n_particles": int(first.attrs["n_particles"]), "t_max": first.attrs["t_max"],
+            "window": window,
+        },
+    )  # fmt: skip

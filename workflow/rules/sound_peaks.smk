@@ -1,0 +1,70 @@
+# Beyond the thesis (ch. 3.5): the gas' sound peaks against nonlinear fluctuating
+# hydrodynamics (KPZ). One job per realisation of each system, then their collapse.
+
+SOUND_PEAKS = config["sound_peaks"]
+SOUND_PEAK_SYSTEMS = list(SOUND_PEAKS["systems"])
+
+
+def sound_peak_realisations(system):
+    return [f"{RESULTS}/sound_peaks/{system}/r{k}.nc"
+            for k in range(SOUND_PEAKS["realisations"])]  # fmt: skip
+
+
+rule sound_peaks_run:
+    """Normal-mode correlations S_alpha(x, tau) of one equilibrium run."""
+    output:
+        f"{RESULTS}/sound_peaks/{{system}}/r{{k}}.nc",
+    log:
+        f"{RESULTS}/logs/sound_peaks_run_{{system}}_r{{k}}.log",
+    wildcard_constraints:
+        system="|".join(SOUND_PEAK_SYSTEMS),
+        k=r"\d+",
+    threads: 1
+    resources:
+        mem_mb=4000,
+        runtime=60,
+    script:
+        "../scripts/sound_peaks_run.py"
+
+
+rule sound_peaks_collapse:
+    """The sound peak over realisations against f_KPZ: collapse, fitted lambda, z."""
+    input:
+        lambda wc: sound_peak_realisations(wc.system),
+    output:
+        f"{RESULTS}/sound_peaks/{{system}}.nc",
+    log:
+        f"{RESULTS}/logs/sound_peaks_collapse_{{system}}.log",
+    wildcard_constraints:
+        system="|".join(SOUND_PEAK_SYSTEMS),
+    threads: 1
+    resources:
+        mem_mb=4000,
+        runtime=10,
+    script:
+        "../scripts/sound_peaks_collapse.py"
+
+
+rule sound_peaks_figure:
+    input:
+        lambda wc: f"{RESULTS}/sound_peaks/{wc.system}.nc",
+    output:
+        report(
+            f"{RESULTS}/figures/sound_peaks_{{system}}.png",
+            caption="../report/sound_peaks_figures.rst",
+            category="Sound peaks (KPZ)",
+            subcategory="{system}",
+        ),
+        f"{RESULTS}/figures/sound_peaks_{{system}}.pdf",
+    log:
+        f"{RESULTS}/logs/sound_peaks_figure_{{system}}.log",
+    wildcard_constraints:
+        system="|".join(SOUND_PEAK_SYSTEMS),
+    threads: 1
+    script:
+        "../scripts/fig_sound_peaks.py"
+
+
+register_targets(
+    [figure_pair(f"sound_peaks_{system}") for system in SOUND_PEAK_SYSTEMS]
+)
