@@ -15,6 +15,7 @@ from restitution.gas.hydrodynamics import (
 )
 from restitution.gas.kpz import kpz_scaling_function, kpz_table
 from restitution.gas.sound_peaks import (
+    collapse,
     conserved_fields,
     mode_correlations,
     peak_moments,
@@ -193,3 +194,55 @@ def test_elastic_gas_correlations_conserve_weight_and_move_at_the_sound_speed():
     _, centre, variance = peak_moments(s, out.x.values, c * 50.0, 40.0)
     assert centre == pytest.approx(c * 50.0, rel=0.1)
     assert 0 < variance < 40.0**2
+
+
+def _synthetic_runs(shape_of_lag, lags, rng, realisations=4, noise=2e-4):
+    """Datasets shaped like :func:`sound_peak_run`'s, S_± = the given peak plus noise."""
+    import xarray as xr
+
+    n_bins, width = 4000, 2.0
+    x = (np.arange(n_bins) - n_bins // 2) * width
+    c = 1.0
+    runs = []
+    for _ in range(realisations):
+        corr = np.zeros((3, len(lags), n_bins))
+        for i, lag in enumerate(lags):
+            corr[2, i] = shape_of_lag(x - c * lag, lag) + noise * rng.standard_normal(n_bins)
+            corr[0, i] = shape_of_lag(-x - c * lag, lag) + noise * rng.standard_normal(n_bins)
+        coords = {"mode": ["sound_left", "heat", "sound_right"], "lag": np.asarray(lags), "x": x}
+        attrs = {
+            "kpz_coupling": 1.5,
+            "speed": c,
+            "collisions": 1,
+            "wall_time_s": 1.0,
+            "collisions_per_second": 1.0,
+            "n_particles": n_bins * 2,
+            "t_max": 1.0,
+        }
+        runs.append(xr.Dataset({"correlation": (("mode", "lag", "x"), corr)}, coords, attrs))
+    return runs
+
+
+def test_collapse_recovers_kpz_scaling_and_tells_it_from_diffusion():
+    rng = np.random.default_rng(8)
+    lags = [0.0, 100.0, 200.0, 400.0, 800.0]
+
+    def kpz(u, lag):
+        scale = (1.5 * lag) ** (2 / 3) if lag > 0 else 1.0
+        return kpz_scaling_function(u / scale) / scale
+
+    out = collapse(_synthetic_runs(kpz, lags, rng), window=5.0)
+    assert out.attrs["dynamic_exponent"] == pytest.approx(1.5, abs=0.02)
+    np.testing.assert_allclose(out.fitted_coupling.values[1:], 1.5, rtol=0.03)
+    np.testing.assert_allclose(out.fitted_speed.values[1:], 1.0, atol=0.05)
+    np.testing.assert_allclose(out.peak_weight.values[1:], 1.0, atol=0.02)
+    assert np.all(out.max_deviation.values[1:] < 0.1)
+    assert np.all(out.chi2_kpz.values[1:] < out.chi2_gaussian.values[1:])
+
+    def diffusive(u, lag):
+        var = 2 * 3.0 * max(lag, 1.0)
+        return np.exp(-0.5 * u**2 / var) / np.sqrt(2 * np.pi * var)
+
+    out = collapse(_synthetic_runs(diffusive, lags, rng), window=5.0)
+    assert out.attrs["dynamic_exponent"] == pytest.approx(2.0, abs=0.05)
+    assert np.all(out.chi2_gaussian.values[1:] < out.chi2_kpz.values[1:])

@@ -264,7 +264,8 @@ def collapse(runs, *, window=5.0, y_max=4.0, n_y=161):
     # z from the least-squares widths: the window's variance weights the noisy tails by x²
     fit = stats.linregress(np.log(lags[positive]), np.log(rows[positive, 12]))
     kpz = kpz_scaling_function(y)
-    deviation = np.array(scaled) - kpz[None, :]
+    deviation = np.full(lags.size, np.nan)
+    deviation[positive] = np.nanmax(np.abs(np.array(scaled)[positive] - kpz), axis=1)
     length, time_unit = "L/N", "L sqrt(mu/T0)/N"
     coupling = f"(L/N)^(3/2) / ({time_unit})"
     columns = [  # name, units, long name
@@ -295,7 +296,7 @@ def collapse(runs, *, window=5.0, y_max=4.0, n_y=161):
         "scaled_err": (("lag", "y"), np.array(scaled_err), {"units": "1", "long_name":
             "its standard error"}),
         "kpz": ("y", kpz, {"units": "1", "long_name": "f_KPZ(y) (Praehofer-Spohn)"}),
-        "max_deviation": ("lag", np.nanmax(np.abs(deviation), axis=1), {"units": "1",
+        "max_deviation": ("lag", deviation, {"units": "1",
             "long_name": "max |scaled - f_KPZ| over |y| <= y_max"}),
     })  # fmt: skip
     return xr.Dataset(
