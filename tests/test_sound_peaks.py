@@ -246,3 +246,33 @@ def test_collapse_recovers_kpz_scaling_and_tells_it_from_diffusion():
     out = collapse(_synthetic_runs(diffusive, lags, rng), window=5.0)
     assert out.attrs["dynamic_exponent"] == pytest.approx(2.0, abs=0.05)
     assert np.all(out.chi2_gaussian.values[1:] < out.chi2_kpz.values[1:])
+
+
+def _peaks_config(**change):
+    base = {"systems": {"hard_point": {"rule": "constant", "gamma": "1/3", "epsilon": 1.0}},
+            "n_particles": 2000, "t_max": 200.0, "spacing": 10.0, "lags": [20.0, 50.0],
+            "bin_width": 2.0, "realisations": 2, "window": 5.0}  # fmt: skip
+    base.update(change)
+    return {"run_name": "t", "base_seed": 1, "sound_peaks": base}
+
+
+@pytest.mark.parametrize(
+    ("change", "key"),
+    [
+        ({"n_particles": 2001}, "sound_peaks.n_particles"),
+        ({"bin_width": 3.0}, "sound_peaks.bin_width"),
+        ({"t_max": 205.0}, "sound_peaks.t_max"),
+        ({"lags": [20.0, 55.0]}, r"sound_peaks.lags\[1\]"),
+        ({"lags": [20.0, 400.0]}, r"sound_peaks.lags\[1\]"),
+        ({"lags": [20.0, 800.0], "t_max": 1000.0}, "sound_peaks.lags"),  # peaks meet
+        ({"systems": {"a": {"rule": "constant", "gamma": "1/3", "epsilon": 0.9}}},
+         "sound_peaks.systems.a.epsilon"),
+        ({"systems": {"a": {"rule": "approximate", "gamma": "1"}}}, "sound_peaks.systems.a.gamma"),
+    ],
+)  # fmt: skip
+def test_sound_peak_config_errors_name_the_key(change, key):
+    from restitution.config import ConfigError, check_config
+
+    check_config(_peaks_config())
+    with pytest.raises(ConfigError, match=key):
+        check_config(_peaks_config(**change))

@@ -6,6 +6,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+from restitution.gas.kpz import kpz_scaling_function  # noqa: E402
 from restitution.gas.sound_peaks import KPZ_VARIANCE  # noqa: E402
 from restitution.io import finish_axes, read_dataset, save_figure  # noqa: E402
 
@@ -15,7 +16,7 @@ lam, speed = ds.attrs["kpz_coupling"], ds.attrs["speed"]
 lags = ds.lag.values[ds.lag.values > 0]
 colours = plt.cm.viridis(np.linspace(0.0, 0.9, lags.size))
 
-fig, axes = plt.subplots(2, 2, figsize=(11, 8), constrained_layout=True)
+fig, axes = plt.subplots(2, 3, figsize=(16, 8), constrained_layout=True)
 ax = axes[0, 0]
 for lag, colour in zip(lags, colours, strict=True):
     row = ds.sel(lag=lag)
@@ -53,7 +54,28 @@ finish_axes(ax, r"$\tau$", "width of the sound peak",
 
 ax = axes[1, 1]
 ax.semilogx(lags, ds.fitted_coupling.sel(lag=lags) / lam, "o-", label=r"$\lambda_{fit}/\lambda_s$")
+ax.semilogx(lags, ds.fitted_speed.sel(lag=lags) / speed, "^-", label=r"$c_{fit}/c$")
 ax.semilogx(lags, ds.peak_weight.sel(lag=lags), "s-", mfc="none", label="weight in the window")
 ax.axhline(1.0, color="k", lw=0.6)
-finish_axes(ax, r"$\tau$", "ratio", "Fitted coupling and the peak's weight")
+finish_axes(ax, r"$\tau$", "ratio", "Least-squares KPZ form against the theory")
+
+ax = axes[0, 2]
+for lag, colour, amp in zip(lags, colours, ds.amplitude.values, strict=True):
+    ax.semilogx(ds.k * (lam * lag) ** (2 / 3), amp, color=colour, lw=0.9, label=f"tau = {lag:g}")
+q = np.geomspace(0.05, 20, 200)
+y = np.linspace(-9, 9, 9001)
+f = kpz_scaling_function(y)
+ax.semilogx(q, [np.trapezoid(f * np.cos(qq * y), y) for qq in q], "k-", lw=1.6,
+            label=r"$\hat f_{KPZ}(q)$")  # fmt: skip
+ax.set_ylim(-0.1, 1.1)
+finish_axes(ax, r"$q = k(\lambda_s\tau)^{2/3}$", r"$|\hat S_+(k, \tau)|$",
+            "In k: the same collapse (no fit)")  # fmt: skip
+
+ax = axes[1, 2]
+ax.loglog(ds.k, ds.half_decay_time, "o", label="measured")
+ax.loglog(ds.k, ds.half_decay_time_kpz, "k-", lw=1,
+          label=r"NFH: $(q_{1/2}/k)^{3/2}/\lambda_s$")  # fmt: skip
+finish_axes(ax, "k", r"$\tau_{1/2}(k)$: $|\hat S_+|$ falls to 1/2",
+            f"Width in k: z = {ds.attrs['k_exponent']:.3f} "
+            f"± {ds.attrs['k_exponent_err']:.3f}")  # fmt: skip
 save_figure(fig, snakemake.output[0])

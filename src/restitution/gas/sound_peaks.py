@@ -205,7 +205,44 @@ def _peak_fit(x, s, err, lag, shape, guess):
     return fit.x, float(np.sum(fit.fun**2) / dof)
 
 
-def collapse(runs, *, window=5.0, y_max=4.0, n_y=161):
+def _kpz_half_wavenumber():
+    """q_½ with ∫ f_KPZ(y) cos(q y) dy = ½ (f_KPZ is even, so its transform is real)."""
+    y = np.linspace(-9.0, 9.0, 18001)
+    f = kpz_scaling_function(y)
+
+    def transform(q):
+        return np.trapezoid(f * np.cos(q * y), y) - 0.5
+
+    return optimize.brentq(transform, 0.1, 5.0)
+
+
+def half_decay_times(x, correlation, lags, centres, half_widths, wavenumbers):
+    """τ_½(k): the lag at which |Ŝ(k, τ)| = |Σ_x S(x, τ) e^{−ikx} Δ| (over each lag's
+    window |x − centre| ≤ half_width) falls to ½, by linear interpolation in log τ
+    between the lags that bracket it; NaN where no pair of lags brackets it.
+
+    For a peak of scaling form S = w^{−1} F((x − cτ)/w), w ∝ τ^{1/z}, the modulus is
+    a function of k w alone, so τ_½ ∝ k^{−z}: the k-space width Γ(k) ∝ k^z.
+    """
+    dx = x[1] - x[0]
+    amplitude = np.empty((len(lags), len(wavenumbers)))
+    for i, (centre, half) in enumerate(zip(centres, half_widths, strict=True)):
+        inside = np.abs(x - centre) <= half
+        phase = np.exp(-1j * np.outer(wavenumbers, x[inside] - centre))
+        amplitude[i] = np.abs(phase @ correlation[i, inside]) * dx
+    log_lag = np.log(lags)
+    out = np.full(len(wavenumbers), np.nan)
+    for j in range(len(wavenumbers)):
+        a = amplitude[:, j]
+        below = np.flatnonzero((a[:-1] > 0.5) & (a[1:] <= 0.5))
+        if below.size:
+            i = below[0]
+            frac = (a[i] - 0.5) / (a[i] - a[i + 1])
+            out[j] = np.exp(log_lag[i] + frac * (log_lag[i + 1] - log_lag[i]))
+    return out, amplitude
+
+
+def collapse(runs, *, window=5.0, y_max=4.0, n_y=161, n_k=24):
     """Combine realisations of :func:`sound_peak_run` and hold the sound peak against KPZ.
 
     The right-moving peak S_+(x, τ) and the mirrored left one S_−(−x, τ) are averaged
@@ -216,7 +253,9 @@ def collapse(runs, *, window=5.0, y_max=4.0, n_y=161):
     the collapse (λ_s τ)^{2/3} S_+ against y = (x − cτ)/(λ_s τ)^{2/3} with λ_s and c of
     the theory (no free parameter). The growth of the least-squares width gives the
     dynamic exponent z, width ∝ τ^{1/z} (KPZ z = 3/2, diffusion z = 2), the exponent of
-    the peak's width in k, Γ ∝ k^z, for a peak of scaling form.
+    the peak's width in k, Γ ∝ k^z, for a peak of scaling form; and in k directly,
+    :func:`half_decay_times` gives τ_½(k) ∝ k^{−z} against NFH's τ_½ = (q_½/k)^{3/2}/λ_s
+    (q_½: the half point of f_KPZ's transform).
     """
     first = runs[0]
     lam, speed = first.attrs["kpz_coupling"], first.attrs["speed"]
@@ -263,6 +302,14 @@ def collapse(runs, *, window=5.0, y_max=4.0, n_y=161):
     positive = lags > 0
     # z from the least-squares widths: the window's variance weights the noisy tails by x²
     fit = stats.linregress(np.log(lags[positive]), np.log(rows[positive, 12]))
+    sigma = np.sqrt(KPZ_VARIANCE) * (lam * lags[positive]) ** (2 / 3)
+    q_half = _kpz_half_wavenumber()
+    k = np.geomspace(0.5 * q_half / (sigma[-1] / np.sqrt(KPZ_VARIANCE)),
+                     2.0 * q_half / (sigma[0] / np.sqrt(KPZ_VARIANCE)), n_k)  # fmt: skip
+    tau_half, amplitude = half_decay_times(x, mean[positive], lags[positive],
+                                           speed * lags[positive], window * sigma, k)  # fmt: skip
+    found = np.isfinite(tau_half)
+    k_fit = stats.linregress(np.log(k[found]), np.log(tau_half[found])) if found.sum() > 2 else None
     kpz = kpz_scaling_function(y)
     deviation = np.full(lags.size, np.nan)
     deviation[positive] = np.nanmax(np.abs(np.array(scaled)[positive] - kpz), axis=1)
@@ -296,18 +343,30 @@ def collapse(runs, *, window=5.0, y_max=4.0, n_y=161):
         "scaled_err": (("lag", "y"), np.array(scaled_err), {"units": "1", "long_name":
             "its standard error"}),
         "kpz": ("y", kpz, {"units": "1", "long_name": "f_KPZ(y) (Praehofer-Spohn)"}),
+        "half_decay_time": ("k", tau_half, {"units": time_unit, "long_name":
+            "lag at which |S_+(k, tau)| falls to 1/2"}),
+        "half_decay_time_kpz": ("k", (q_half / k) ** 1.5 / lam, {"units": time_unit,
+            "long_name": "NFH: (q_half/k)^(3/2)/lambda_s"}),
+        "amplitude": (("lag_positive", "k"), amplitude, {"units": "1", "long_name":
+            "|S_+(k, tau)| over the peak's window"}),
         "max_deviation": ("lag", deviation, {"units": "1",
             "long_name": "max |scaled - f_KPZ| over |y| <= y_max"}),
     })  # fmt: skip
     return xr.Dataset(
         data,
         coords={"lag": first.lag, "x": first.x, "y": ("y", y, {"units": "1",
-                "long_name": "y = (x - c tau)/(lambda_s tau)^(2/3)"})},
+                "long_name": "y = (x - c tau)/(lambda_s tau)^(2/3)"}),
+                "k": ("k", k, {"units": "N/L", "long_name": "wavenumber k"}),
+                "lag_positive": ("lag_positive", lags[positive], {"units": time_unit,
+                    "long_name": "lag tau > 0"})},
         attrs={
             "kpz_coupling": lam, "speed": speed, "realisations": m,
             "width_exponent": float(fit.slope), "width_exponent_err": float(fit.stderr),
             "dynamic_exponent": float(1 / fit.slope),
             "dynamic_exponent_err": float(fit.stderr / fit.slope**2),
+            "k_exponent": float(-k_fit.slope) if k_fit else np.nan,
+            "k_exponent_err": float(k_fit.stderr) if k_fit else np.nan,
+            "kpz_half_wavenumber": float(q_half),
             "collisions": int(sum(r.attrs["collisions"] for r in runs)),
             "wall_time_s": float(sum(r.attrs["wall_time_s"] for r in runs)),
             "collisions_per_second": float(np.mean([r.attrs["collisions_per_second"]
