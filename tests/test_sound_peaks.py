@@ -17,6 +17,7 @@ from restitution.gas.kpz import kpz_scaling_function, kpz_table
 from restitution.gas.sound_peaks import (
     collapse,
     conserved_fields,
+    measured_susceptibility,
     mode_correlations,
     peak_moments,
     sound_peak_run,
@@ -132,8 +133,7 @@ def test_binned_fields_have_the_gibbs_susceptibility():
     for _ in range(400):
         x, v, mass = _gibbs_sample(rng, n, masses)
         samples.append(conserved_fields(x, v, mass, float(n), n_bins))
-    u = np.concatenate(samples, axis=1)
-    measured = np.cov(u) * (n / n_bins)
+    measured = measured_susceptibility(np.array(samples), float(n))
     expected = gibbs_susceptibility(8 / 3)
     np.testing.assert_allclose(measured, expected, atol=0.03 * np.abs(expected).max())
 
@@ -238,6 +238,11 @@ def test_collapse_recovers_kpz_scaling_and_tells_it_from_diffusion():
     np.testing.assert_allclose(out.peak_weight.values[1:], 1.0, atol=0.02)
     assert np.all(out.max_deviation.values[1:] < 0.1)
     assert np.all(out.chi2_kpz.values[1:] < out.chi2_gaussian.values[1:])
+    assert out.attrs["k_exponent"] == pytest.approx(1.5, abs=0.03)
+    found = np.isfinite(out.half_decay_time.values)
+    assert found.sum() >= 5
+    np.testing.assert_allclose(out.half_decay_time.values[found],
+                               out.half_decay_time_kpz.values[found], rtol=0.03)  # fmt: skip
 
     def diffusive(u, lag):
         var = 2 * 3.0 * max(lag, 1.0)
@@ -246,6 +251,7 @@ def test_collapse_recovers_kpz_scaling_and_tells_it_from_diffusion():
     out = collapse(_synthetic_runs(diffusive, lags, rng), window=5.0)
     assert out.attrs["dynamic_exponent"] == pytest.approx(2.0, abs=0.05)
     assert np.all(out.chi2_gaussian.values[1:] < out.chi2_kpz.values[1:])
+    assert out.attrs["k_exponent"] == pytest.approx(2.0, abs=0.1)
 
 
 def _peaks_config(**change):

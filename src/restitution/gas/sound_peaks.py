@@ -31,11 +31,12 @@ import xarray as xr
 from scipy import optimize, stats
 
 from ..rods.ratios import parse_gamma
-from .hydrodynamics import MODES, NormalModes, kpz_coupling, normal_modes
+from .hydrodynamics import FIELDS, MODES, NormalModes, kpz_coupling, normal_modes
 from .kpz import kpz_scaling_function
 from .simulation import simulate
 
-__all__ = ["collapse", "conserved_fields", "mode_correlations", "peak_moments", "sound_peak_run"]
+__all__ = ["collapse", "conserved_fields", "measured_susceptibility", "mode_correlations",
+           "peak_moments", "sound_peak_run"]  # fmt: skip
 
 
 def conserved_fields(position, velocity, mass, length, n_bins, internal_energy=None):
@@ -135,6 +136,16 @@ def peak_moments(correlation, x, centre, half_width):
     return float(weight), float(mean), float(variance)
 
 
+def measured_susceptibility(fields, length):
+    """C per unit length from binned fields (n_times, 3, n_bins): the covariance over
+    bins and times times the bin width (the fields' totals are fixed on the ring, which
+    lowers it by a relative 1/n_bins)."""
+    fields = np.asarray(fields, dtype=float)
+    width = length / fields.shape[-1]
+    flat = np.moveaxis(fields, 1, 0).reshape(3, -1)
+    return np.cov(flat) * width
+
+
 def sound_peak_run(n_particles, *, gamma, t_max, spacing, lags, n_bins, seed, rule="constant",
                    epsilon=1.0, n_modes=None, **simulate_kwargs):  # fmt: skip
     """One equilibrium run of the gas and its normal-mode correlations.
@@ -173,6 +184,20 @@ def sound_peak_run(n_particles, *, gamma, t_max, spacing, lags, n_bins, seed, ru
     heat_capacity = 0.5 if elastic else 0.5 + ds.attrs["n_modes"]
     modes = normal_modes(float(mass.mean()), 1.0, 1.0, heat_capacity)
     out = mode_correlations(fields, times, lags, modes, float(n_particles))
+    out["susceptibility"] = (
+        ("field", "field_"),
+        measured_susceptibility(fields, n_particles),
+        {"units": "1", "long_name": "measured C = cov(u_i, u_j) x bin width"},
+    )
+    out["susceptibility_gibbs"] = (
+        ("field", "field_"),
+        modes.susceptibility,
+        {"units": "1", "long_name": "C of the Gibbs state"},
+    )
+    out = out.assign_coords(field=("field", list(FIELDS), {"units": "1", "long_name":
+                                   "conserved field"}),
+                            field_=("field_", list(FIELDS), {"units": "1", "long_name":
+                                    "conserved field"}))  # fmt: skip
     out.attrs.update({
         "speed": float(modes.speeds[2]), "kpz_coupling": kpz_coupling(modes),
         "heat_capacity": heat_capacity, "mean_mass": float(mass.mean()),
