@@ -120,12 +120,15 @@ def _gibbs_sample(rng, n_particles, masses):
     x = np.sort(rng.uniform(0.0, n_particles, n_particles))
     mass = np.resize(masses, n_particles)
     v = rng.standard_normal(n_particles) / np.sqrt(mass)
+    # the totals the gas fixes: zero momentum, E_kin = N/2 (restitution.gas.simulate)
+    v -= np.sum(mass * v) / np.sum(mass)
+    v *= np.sqrt(n_particles / np.sum(mass * v**2))
     return x, v, mass
 
 
 def test_binned_fields_have_the_gibbs_susceptibility():
-    # C per unit length from bins of width 20: cov(u_i, u_j) Δ over 400 samples of 4000
-    # particles; the sample errors are ≈ 1 % for these 2e5 bin values.
+    # C per unit length from bins of width 20 over 400 samples of 4000 particles; the
+    # sample errors are ≈ 1-2 % over a window of 7 bins.
     rng = np.random.default_rng(17)
     masses = np.array([4 / 3, 4.0])
     n, n_bins = 4000, 200
@@ -133,7 +136,8 @@ def test_binned_fields_have_the_gibbs_susceptibility():
     for _ in range(400):
         x, v, mass = _gibbs_sample(rng, n, masses)
         samples.append(conserved_fields(x, v, mass, float(n), n_bins))
-    measured = measured_susceptibility(np.array(samples), float(n))
+    # independent samples as "times": the equal-time correlation over |x| <= 60
+    measured = measured_susceptibility(np.array(samples), np.arange(400.0), float(n), 60.0)
     expected = gibbs_susceptibility(8 / 3)
     np.testing.assert_allclose(measured, expected, atol=0.03 * np.abs(expected).max())
 

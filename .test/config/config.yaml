@@ -86,6 +86,7 @@ spheres:
 sound_peaks:
   systems:
     hard_point: {rule: constant, gamma: "1/3", epsilon: 1.0}
+    rods_4_5: {rule: approximate, gamma: "4/5", susceptibility: measured, warmup: 50.0}
   n_particles: 2000
   t_max: 200.0
   spacing: 10.0

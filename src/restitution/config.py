@@ -75,6 +75,11 @@ def check_config(config: Mapping[str, Any]) -> None:
             )
     if "sound_peaks" in config:
         _check_sound_peaks(config["sound_peaks"])
+        fitted = [parse_gamma(g) for g in config.get("pbeta", {}).get("gammas", [])]
+        for name, spec in config["sound_peaks"]["systems"].items():
+            if spec["rule"] == "approximate" and parse_gamma(spec["gamma"]) not in fitted:
+                _fail(f"sound_peaks.systems.{name}.gamma", f"{spec['gamma']} must be one of "
+                      "pbeta.gammas, whose fit the approximate rule reads")  # fmt: skip
     if "gas" in config:
         _check_gas(config["gas"])
         ratios = [parse_gamma(g) for g in config.get("pbeta", {}).get("gammas", [])]

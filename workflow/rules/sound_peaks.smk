@@ -10,8 +10,18 @@ def sound_peak_realisations(system):
             for k in range(SOUND_PEAKS["realisations"])]  # fmt: skip
 
 
+def sound_peak_fit(wildcards):
+    """The p_beta fit an approximate-rule system reads (none for the others)."""
+    spec = SOUND_PEAKS["systems"][wildcards.system]
+    if spec["rule"] != "approximate":
+        return []
+    return [f"{RESULTS}/pbeta/fit_{gamma_tag(spec['gamma'])}.nc"]
+
+
 rule sound_peaks_run:
     """Normal-mode correlations S_alpha(x, tau) of one equilibrium run."""
+    input:
+        sound_peak_fit,
     output:
         f"{RESULTS}/sound_peaks/{{system}}/r{{k}}.nc",
     log:

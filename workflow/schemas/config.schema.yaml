@@ -277,6 +277,20 @@ properties:
               type: number
               description: The constant rule's epsilon; only 1 (elastic) is an equilibrium.
             n_modes: {type: integer, minimum: 0}
+            susceptibility:
+              enum: [gibbs, measured]
+              description: >
+                C that normalises the normal modes: the Gibbs state's (default) or the
+                one each run measures (the rods' stationary state is not Gibbs).
+            susceptibility_reach:
+              type: number
+              exclusiveMinimum: 0
+              description: Half-width (units L/N) over which the measured C is summed.
+            warmup:
+              type: number
+              minimum: 0
+              description: Time run before the first observation (the rods relax to their
+                stationary state, which is not the Gibbs start).
       n_particles: {type: integer, minimum: 2, description: "N, even; the ring's length is N."}
       t_max: {type: number, exclusiveMinimum: 0, description: Length of each run.}
       spacing: {type: number, exclusiveMinimum: 0, description: Time between observations.}

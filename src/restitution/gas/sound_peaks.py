@@ -31,12 +31,20 @@ import xarray as xr
 from scipy import optimize, stats
 
 from ..rods.ratios import parse_gamma
-from .hydrodynamics import FIELDS, MODES, NormalModes, kpz_coupling, normal_modes
+from .hydrodynamics import (
+    FIELDS,
+    MODES,
+    NormalModes,
+    euler_jacobian,
+    gibbs_susceptibility,
+    kpz_coupling,
+    normal_modes,
+)
 from .kpz import kpz_scaling_function
 from .simulation import simulate
 
-__all__ = ["collapse", "conserved_fields", "measured_susceptibility", "mode_correlations",
-           "peak_moments", "sound_peak_run"]  # fmt: skip
+__all__ = ["collapse", "conserved_fields", "field_correlations", "measured_susceptibility",
+           "mode_correlations", "peak_moments", "project_modes", "sound_peak_run"]  # fmt: skip
 
 
 def conserved_fields(position, velocity, mass, length, n_bins, internal_energy=None):
@@ -54,6 +62,44 @@ def conserved_fields(position, velocity, mass, length, n_bins, internal_energy=N
     fields = [np.bincount(bins, weights=w, minlength=n_bins) / width
               for w in (np.ones_like(mass), mass * velocity, energy)]  # fmt: skip
     return np.array(fields)
+
+
+def _offsets(times, lags):
+    spacing = np.diff(times)
+    if times.size > 1 and not np.allclose(spacing, spacing[0], rtol=1e-9):
+        raise ValueError("times must be equally spaced")
+    step = spacing[0] if times.size > 1 else 1.0
+    offsets = np.rint(np.asarray(lags, dtype=float) / step).astype(np.int64)
+    if np.any(np.abs(offsets * step - np.asarray(lags)) > 1e-9 * max(step, 1.0)) or np.any(
+        (offsets < 0) | (offsets >= times.size)
+    ):
+        raise ValueError(f"lags must be multiples of the time spacing {step} within the run")
+    return offsets
+
+
+def field_correlations(fields, times, lags):
+    """S_ab(x, τ) = ⟨δu_a(x' + x, t₀ + τ) δu_b(x', t₀)⟩ of the fields, as the ring gives it
+    (no −C/L added back), x centred on 0: shape (3, 3, n_lags, n_bins), and the number
+    of time origins per lag. Arguments as :func:`mode_correlations`."""
+    fields = np.asarray(fields, dtype=float)
+    times = np.asarray(times, dtype=float)
+    offsets = _offsets(times, lags)
+    n_bins = fields.shape[-1]
+    mean = fields.mean(axis=(0, 2))  # the conserved totals fix it, to rounding
+    spectra = np.fft.rfft(fields - mean[None, :, None], axis=-1)
+    out = np.zeros((3, 3, offsets.size, n_bins))
+    for i, d in enumerate(offsets):
+        pairs = spectra[d:, :, None] * np.conj(spectra[: times.size - d, None, :])
+        out[:, :, i] = np.fft.irfft(pairs.mean(axis=0), n=n_bins, axis=-1) / n_bins
+    return np.roll(out, n_bins // 2, axis=-1), times.size - offsets
+
+
+def project_modes(field_correlation, modes: NormalModes, length):
+    """S_α = Σ_ab R_αa S_ab R_αb, the diagonal of R S Rᵀ, with the ring's −1/L added back
+    (R C Rᵀ = 1 turns the fields' −C/L into −1/L per mode)."""
+    projected = np.einsum("ai,ij...,aj->a...", modes.transform, field_correlation,
+                          modes.transform)  # fmt: skip
+    return projected + 1.0 / length
 
 
 def mode_correlations(fields, times, lags, modes: NormalModes, length):
@@ -77,41 +123,31 @@ def mode_correlations(fields, times, lags, modes: NormalModes, length):
     -------
     xarray.Dataset
         ``correlation`` (mode, lag, x) with the ring's −1/L added back, x centred on 0
-        (the bin offset times Δ), and ``origins`` (lag): the number of time origins.
+        (the bin offset times Δ); ``field_correlation`` (field, field_, lag, x), the
+        fields' correlations as the ring gives them (to project on other modes with
+        :func:`project_modes`); and ``origins`` (lag): the number of time origins.
     """
     fields = np.asarray(fields, dtype=float)
-    times = np.asarray(times, dtype=float)
     n_bins = fields.shape[-1]
     width = length / n_bins
-    spacing = np.diff(times)
-    if times.size > 1 and not np.allclose(spacing, spacing[0], rtol=1e-9):
-        raise ValueError("times must be equally spaced")
-    step = spacing[0] if times.size > 1 else 1.0
-    offsets = np.rint(np.asarray(lags, dtype=float) / step).astype(np.int64)
-    if np.any(np.abs(offsets * step - np.asarray(lags)) > 1e-9 * max(step, 1.0)) or np.any(
-        (offsets < 0) | (offsets >= times.size)
-    ):
-        raise ValueError(f"lags must be multiples of the time spacing {step} within the run")
-    mean = fields.mean(axis=(0, 2))  # the conserved totals fix it, to rounding
-    phi = np.einsum("ab,tbx->tax", modes.transform, fields - mean[None, :, None])
-    spectra = np.fft.rfft(phi, axis=-1)
-    out = np.zeros((3, offsets.size, n_bins))
-    origins = np.zeros(offsets.size, dtype=np.int64)
-    for i, d in enumerate(offsets):
-        pairs = spectra[d:] * np.conj(spectra[: times.size - d])
-        out[:, i] = np.fft.irfft(pairs.mean(axis=0), n=n_bins, axis=-1) / n_bins
-        origins[i] = times.size - d
+    raw, origins = field_correlations(fields, times, lags)
+    out = project_modes(raw, modes, length)
     x = (np.arange(n_bins) - n_bins // 2) * width
-    out = np.roll(out, n_bins // 2, axis=-1) + 1.0 / length
+    field = {"units": "1", "long_name": "conserved field (number, momentum, energy)"}
     return xr.Dataset(
         {
             "correlation": (("mode", "lag", "x"), out, {"units": "N/L", "long_name":
                 "S_alpha(x, tau) of the normal modes, ring's -1/L added back"}),
+            "field_correlation": (("field", "field_", "lag", "x"), raw, {"units":
+                "field units squared per L/N", "long_name":
+                "S_ab(x, tau) of the conserved fields as the ring gives them"}),
             "origins": ("lag", origins, {"units": "1", "long_name": "time origins averaged"}),
         },
         coords={
             "mode": ("mode", list(MODES), {"units": "1", "long_name":
                 "normal mode (left-moving sound, heat, right-moving sound)"}),
+            "field": ("field", list(FIELDS), field),
+            "field_": ("field_", list(FIELDS), field),
             "lag": ("lag", np.asarray(lags, dtype=float), {"units": "L sqrt(mu/T0)/N",
                 "long_name": "lag tau"}),
             "x": ("x", x, {"units": "L/N", "long_name": "distance x (bin offsets)"}),
@@ -136,35 +172,47 @@ def peak_moments(correlation, x, centre, half_width):
     return float(weight), float(mean), float(variance)
 
 
-def measured_susceptibility(fields, length):
-    """C per unit length from binned fields (n_times, 3, n_bins): the covariance over
-    bins and times times the bin width (the fields' totals are fixed on the ring, which
-    lowers it by a relative 1/n_bins)."""
+def measured_susceptibility(fields, times, length, reach):
+    """C = ∫ ⟨δu_a(x) δu_b(0)⟩ dx per unit length, from binned fields (n_times, 3, n_bins).
+
+    The equal-time field correlation is summed over |x| ≤ ``reach`` (to include static
+    correlations longer than a bin; for the Gibbs state of point particles they are
+    δ-correlated) and divided by 1 − w/L, w the window's width, for the −C/L that the
+    ring's fixed totals subtract everywhere.
+    """
     fields = np.asarray(fields, dtype=float)
-    width = length / fields.shape[-1]
-    flat = np.moveaxis(fields, 1, 0).reshape(3, -1)
-    return np.cov(flat) * width
+    n_bins = fields.shape[-1]
+    width = length / n_bins
+    raw, _ = field_correlations(fields, np.asarray(times, dtype=float), [0.0])
+    x = (np.arange(n_bins) - n_bins // 2) * width
+    inside = np.abs(x) <= reach
+    return raw[:, :, 0, inside].sum(axis=-1) * width / (1.0 - inside.sum() * width / length)
 
 
 def sound_peak_run(n_particles, *, gamma, t_max, spacing, lags, n_bins, seed, rule="constant",
-                   epsilon=1.0, n_modes=None, **simulate_kwargs):  # fmt: skip
+                   epsilon=1.0, n_modes=None, susceptibility="gibbs", warmup=0.0,
+                   susceptibility_reach=50.0, **simulate_kwargs):  # fmt: skip
     """One equilibrium run of the gas and its normal-mode correlations.
 
     The gas starts in equilibrium (``initial="equilibrium"``: uniform positions,
     Maxwellian velocities at T = 1, the Gibbs state of the elastic gas) and is observed
-    every ``spacing`` up to ``t_max``; every pair of observations ``lag`` apart is a time
-    origin of :func:`mode_correlations`. The default rule (``"constant"`` with ε = 1)
-    is the elastic alternating-mass hard-point gas, masses Γ₁ and Γ₂ of ``gamma``; its
-    normal modes are those of point particles (c_v = 1/2). Other rules count each rod's
-    bath energy N_mod T_B in the energy field and use c_v = 1/2 + N_mod (Gibbs
-    susceptibility; the rods' stationary state is not exactly Gibbs, docs/findings.md).
+    every ``spacing`` for ``t_max`` after ``warmup``; every pair of observations ``lag``
+    apart is a time origin of :func:`mode_correlations`. The default rule
+    (``"constant"`` with ε = 1) is the elastic alternating-mass hard-point gas, masses
+    Γ₁ and Γ₂ of ``gamma``; its normal modes are those of point particles (c_v = 1/2).
+    Other rules count each rod's bath energy N_mod T_B in the energy field and use
+    c_v = 1/2 + N_mod. The modes are normalised by the Gibbs susceptibility
+    (``susceptibility="gibbs"``) or by the one the run measures (``"measured"``,
+    :func:`measured_susceptibility` over ``susceptibility_reach``; the rods' stationary
+    state is not Gibbs, docs/findings.md); further keywords (``pbeta``, …) go to
+    :func:`.simulation.simulate`.
 
     Returns an :class:`xarray.Dataset`: ``correlation`` (mode, lag, x), ``origins``, and
     in the attributes the theory's speed c and λ_s, the run's collisions, collisions
     per second and wall time.
     """
     ratio = parse_gamma(gamma)
-    times = np.arange(0.0, t_max + 0.5 * spacing, spacing)
+    times = warmup + np.arange(0.0, t_max + 0.5 * spacing, spacing)
     kwargs = dict(simulate_kwargs)
     if n_modes is not None:
         kwargs["n_modes"] = n_modes
@@ -182,22 +230,22 @@ def sound_peak_run(n_particles, *, gamma, t_max, spacing, lags, n_bins, seed, ru
                          n_bins, None if internal is None else internal[i])
         for i in range(times.size)])  # fmt: skip
     heat_capacity = 0.5 if elastic else 0.5 + ds.attrs["n_modes"]
-    modes = normal_modes(float(mass.mean()), 1.0, 1.0, heat_capacity)
+    measured = measured_susceptibility(fields, times, float(n_particles), susceptibility_reach)
+    gibbs = gibbs_susceptibility(float(mass.mean()), 1.0, 1.0, heat_capacity)
+    if susceptibility not in ("gibbs", "measured"):
+        raise ValueError(f"susceptibility must be 'gibbs' or 'measured' (got {susceptibility!r})")
+    chosen = gibbs if susceptibility == "gibbs" else measured
+    modes = normal_modes(float(mass.mean()), 1.0, 1.0, heat_capacity, susceptibility=chosen)
     out = mode_correlations(fields, times, lags, modes, float(n_particles))
-    out["susceptibility"] = (
-        ("field", "field_"),
-        measured_susceptibility(fields, n_particles),
-        {"units": "1", "long_name": "measured C = cov(u_i, u_j) x bin width"},
-    )
-    out["susceptibility_gibbs"] = (
-        ("field", "field_"),
-        modes.susceptibility,
-        {"units": "1", "long_name": "C of the Gibbs state"},
-    )
-    out = out.assign_coords(field=("field", list(FIELDS), {"units": "1", "long_name":
-                                   "conserved field"}),
-                            field_=("field_", list(FIELDS), {"units": "1", "long_name":
-                                    "conserved field"}))  # fmt: skip
+    # A C is symmetric for a thermodynamically consistent C; for a measured C its
+    # asymmetry says how far the stationary state is from one the Euler currents fit.
+    ac = euler_jacobian(float(mass.mean()), 1.0, 1.0, heat_capacity) @ chosen
+    asymmetry = float(np.abs(ac - ac.T).max() / np.abs(ac).max())
+    unit = {"units": "1"}
+    out["susceptibility"] = (("field", "field_"), measured, unit | {"long_name":
+                             "measured C = cov(u_a, u_b) x bin width"})  # fmt: skip
+    out["susceptibility_gibbs"] = (("field", "field_"), gibbs, unit | {"long_name":
+                                   "C of the Gibbs state"})  # fmt: skip
     out.attrs.update({
         "speed": float(modes.speeds[2]), "kpz_coupling": kpz_coupling(modes),
         "heat_capacity": heat_capacity, "mean_mass": float(mass.mean()),
@@ -205,7 +253,9 @@ def sound_peak_run(n_particles, *, gamma, t_max, spacing, lags, n_bins, seed, ru
         "collisions_per_second": float(ds.attrs["collisions_per_second"]),
         "wall_time_s": time.perf_counter() - wall0, "energy_drift": ds.attrs["energy_drift"],
         "rule": rule, "gamma": str(gamma), "n_particles": int(n_particles),
-        "t_max": float(times[-1]), "spacing": float(spacing)})  # fmt: skip
+        "t_max": float(t_max), "warmup": float(warmup), "spacing": float(spacing),
+        "susceptibility_reach": float(susceptibility_reach),
+        "susceptibility_used": susceptibility, "susceptibility_asymmetry": asymmetry})  # fmt: skip
     return out
 
 
