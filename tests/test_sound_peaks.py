@@ -286,3 +286,19 @@ def test_sound_peak_config_errors_name_the_key(change, key):
     check_config(_peaks_config())
     with pytest.raises(ConfigError, match=key):
         check_config(_peaks_config(**change))
+
+
+def test_width_models_recover_the_law_they_were_drawn_from():
+    from restitution.gas.sound_peaks import KPZ_VARIANCE, _width_models
+
+    lags = np.array([250.0, 500.0, 1000.0, 2000.0, 4000.0])
+    lam, d = 1.2, 0.6
+    width = np.sqrt(KPZ_VARIANCE * (lam * lags) ** (4 / 3) + 2 * d * lags)
+    out = _width_models(lags, width, 1e-3 * width, lam)
+    assert out["crossover_coefficient"] == pytest.approx(d, rel=1e-9)
+    assert out["crossover_chi2"] == pytest.approx(0.0, abs=1e-12)
+    assert out["diffusive_chi2"] > 100 and out["kpz_free_chi2"] > 100
+    pure = np.sqrt(KPZ_VARIANCE * (lam * lags) ** (4 / 3))
+    out = _width_models(lags, pure, 1e-3 * pure, lam)
+    assert out["kpz_free_coefficient"] == pytest.approx(lam, rel=1e-9)
+    assert out["crossover_coefficient"] == pytest.approx(0.0, abs=1e-9)

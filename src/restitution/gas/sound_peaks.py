@@ -317,6 +317,35 @@ def half_decay_times(x, correlation, lags, centres, half_widths, wavenumbers):
     return out, amplitude
 
 
+def _width_models(lags, width, width_err, lam):
+    """Three one-parameter laws for the variance σ²(τ) of the sound peak, by weighted
+    least squares (σ² errors 2σ δσ): NFH plus diffusion, σ² = 0.510523 (λ_s τ)^{4/3} + 2Dτ
+    (the real-space form of Γ(k) = B k^{3/2} + D k² with B from NFH); pure diffusion,
+    σ² = 2D'τ; KPZ with a free λ, σ² = 0.510523 (λτ)^{4/3}. Returns D, D', λ with
+    errors and each law's χ² per degree of freedom."""
+    var, err = width**2, 2 * width * width_err
+    if not np.all(np.isfinite(err)) or np.any(err <= 0) or lags.size < 2:
+        return {}
+    w = 1 / err**2
+    out = {}
+    for name, design, offset in (
+        ("crossover", 2 * lags, KPZ_VARIANCE * (lam * lags) ** (4 / 3)),
+        ("diffusive", 2 * lags, 0.0 * lags),
+        ("kpz_free", KPZ_VARIANCE * lags ** (4 / 3), 0.0 * lags),
+    ):
+        y = var - offset
+        coefficient = np.sum(w * design * y) / np.sum(w * design**2)
+        coefficient_err = 1 / np.sqrt(np.sum(w * design**2))
+        chi2 = float(np.sum(w * (y - coefficient * design) ** 2) / (lags.size - 1))
+        if name == "kpz_free":  # the coefficient is λ^{4/3}
+            coefficient_err = 0.75 * coefficient ** (-1 / 4) * coefficient_err
+            coefficient = coefficient ** (3 / 4)
+        out[f"{name}_coefficient"] = float(coefficient)
+        out[f"{name}_coefficient_err"] = float(coefficient_err)
+        out[f"{name}_chi2"] = chi2
+    return out
+
+
 def collapse(runs, *, window=5.0, y_max=4.0, n_y=161, n_k=24):
     """Combine realisations of :func:`sound_peak_run` and hold the sound peak against KPZ.
 
@@ -330,7 +359,8 @@ def collapse(runs, *, window=5.0, y_max=4.0, n_y=161, n_k=24):
     dynamic exponent z, width ∝ τ^{1/z} (KPZ z = 3/2, diffusion z = 2), the exponent of
     the peak's width in k, Γ ∝ k^z, for a peak of scaling form; and in k directly,
     :func:`half_decay_times` gives τ_½(k) ∝ k^{−z} against NFH's τ_½ = (q_½/k)^{3/2}/λ_s
-    (q_½: the half point of f_KPZ's transform).
+    (q_½: the half point of f_KPZ's transform). :func:`_width_models` holds the widths
+    against NFH plus a diffusive term, pure diffusion and KPZ with a free λ.
     """
     first = runs[0]
     lam, speed = first.attrs["kpz_coupling"], first.attrs["speed"]
@@ -350,7 +380,7 @@ def collapse(runs, *, window=5.0, y_max=4.0, n_y=161, n_k=24):
     rows, scaled, scaled_err = [], [], []
     for i, lag in enumerate(lags):
         if lag <= 0:
-            rows.append([np.nan] * 14)
+            rows.append([np.nan] * 15)
             scaled.append(np.full(n_y, np.nan))
             scaled_err.append(np.full(n_y, np.nan))
             continue
@@ -365,10 +395,18 @@ def collapse(runs, *, window=5.0, y_max=4.0, n_y=161, n_k=24):
                                            kpz_scaling_function, [lam, speed])  # fmt: skip
         (lam_gauss, _), chi2_gauss = _peak_fit(x[inside], mean[i, inside], err, lag, gaussian,
                                                [lam, speed])  # fmt: skip
+        # each realisation's own least-squares width, for the width's error
+        each = [np.nan]
+        if m > 1:
+            guess = [lam_fit, c_fit]
+            each = [_peak_fit(x[inside], p[i, inside], err * np.sqrt(m), lag,
+                              kpz_scaling_function, guess)[0][0] for p in peaks]  # fmt: skip
+        widths = np.sqrt(KPZ_VARIANCE) * (np.array(each) * lag) ** (2 / 3)
+        width_err = widths.std(ddof=1) / np.sqrt(m) if m > 1 else np.nan
         rows.append([weight, moment_err[0], centre, moment_err[1], variance, moment_err[2],
                      lam_fit, c_fit, chi2, chi2_gauss, sigma, int(inside.sum()),
                      np.sqrt(KPZ_VARIANCE) * (lam_fit * lag) ** (2 / 3),
-                     np.sqrt(KPZ_VARIANCE) * (lam_gauss * lag) ** (2 / 3)])  # fmt: skip
+                     np.sqrt(KPZ_VARIANCE) * (lam_gauss * lag) ** (2 / 3), width_err])  # fmt: skip
         scale = (lam * lag) ** (2 / 3)
         u = (x - speed * lag) / scale
         scaled.append(np.interp(y, u, scale * mean[i]))
@@ -378,6 +416,7 @@ def collapse(runs, *, window=5.0, y_max=4.0, n_y=161, n_k=24):
     # z from the least-squares widths: the window's variance weights the noisy tails by x²
     fit = stats.linregress(np.log(lags[positive]), np.log(rows[positive, 12]))
     sigma = np.sqrt(KPZ_VARIANCE) * (lam * lags[positive]) ** (2 / 3)
+    crossover = _width_models(lags[positive], rows[positive, 12], rows[positive, 14], lam)
     q_half = _kpz_half_wavenumber()
     k = np.geomspace(0.5 * q_half / (sigma[-1] / np.sqrt(KPZ_VARIANCE)),
                      2.0 * q_half / (sigma[0] / np.sqrt(KPZ_VARIANCE)), n_k)  # fmt: skip
@@ -405,6 +444,7 @@ def collapse(runs, *, window=5.0, y_max=4.0, n_y=161, n_k=24):
         ("window_bins", "1", "bins in the window"),
         ("fitted_width", length, "standard deviation of the least-squares KPZ form"),
         ("gaussian_width", length, "standard deviation of the least-squares Gaussian"),
+        ("fitted_width_err", length, "its standard error (scatter of the realisations' fits)"),
     ]
     data = {name: ("lag", rows[:, k], {"units": units, "long_name": long_name})
             for k, (name, units, long_name) in enumerate(columns)}  # fmt: skip
@@ -442,6 +482,7 @@ def collapse(runs, *, window=5.0, y_max=4.0, n_y=161, n_k=24):
             "k_exponent": float(-k_fit.slope) if k_fit else np.nan,
             "k_exponent_err": float(k_fit.stderr) if k_fit else np.nan,
             "kpz_half_wavenumber": float(q_half),
+            **crossover,
             "collisions": int(sum(r.attrs["collisions"] for r in runs)),
             "wall_time_s": float(sum(r.attrs["wall_time_s"] for r in runs)),
             "collisions_per_second": float(np.mean([r.attrs["collisions_per_second"]
