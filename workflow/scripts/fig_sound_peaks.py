@@ -5,6 +5,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
+from matplotlib.ticker import NullFormatter  # noqa: E402
 
 from restitution.gas.kpz import kpz_scaling_function  # noqa: E402
 from restitution.gas.sound_peaks import KPZ_VARIANCE  # noqa: E402
@@ -78,4 +79,7 @@ ax.loglog(ds.k, ds.half_decay_time_kpz, "k-", lw=1,
 finish_axes(ax, "k", r"$\tau_{1/2}(k)$: $|\hat S_+|$ falls to 1/2",
             f"Width in k: z = {ds.attrs['k_exponent']:.3f} "
             f"± {ds.attrs['k_exponent_err']:.3f}")  # fmt: skip
+for ax in (axes[1, 0], axes[1, 1], axes[1, 2]):  # decade labels only: the minor ones collide
+    ax.xaxis.set_minor_formatter(NullFormatter())
+    ax.yaxis.set_minor_formatter(NullFormatter())
 save_figure(fig, snakemake.output[0])
