@@ -153,10 +153,15 @@ sound_peaks:
   # nonlinear fluctuating hydrodynamics (KPZ; restitution.gas.sound_peaks,
   # docs/sound-peaks.md). Each system is a gas rule and length ratio: the elastic
   # alternating-mass hard-point gas ("constant" with epsilon 1; masses 4/3 and 4 at
-  # gamma 1/3, the Mendl-Spohn testbed). One job per realisation: at these sizes
-  # 4e8 collisions, about 90 s each on one core.
+  # gamma 1/3, the Mendl-Spohn testbed), and the vibrating rods (approximate rule,
+  # gas.n_modes modes, p_beta fitted for their gamma) at mass ratios 2 (gamma 1/2) and
+  # 1.25 (the thesis' 4/5), their modes normalised by the susceptibility each run
+  # measures (their stationary state is not Gibbs) after a warm-up from the Gibbs start.
+  # One job per realisation: at these sizes 4-5e8 collisions, 1.5-2.5 min on one core.
   systems:
     hard_point: {rule: constant, gamma: "1/3", epsilon: 1.0}
+    rods_1_2: {rule: approximate, gamma: "1/2", susceptibility: measured, warmup: 2000.0}
+    rods_4_5: {rule: approximate, gamma: "4/5", susceptibility: measured, warmup: 2000.0}
   n_particles: 100000
   t_max: 1.0e+4          # each run; every pair of observations a lag apart is an origin
   spacing: 250.0         # between observations; lags are multiples of it
