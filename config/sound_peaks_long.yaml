@@ -4,9 +4,7 @@
 #       --configfile config/sound_peaks_long.yaml
 # 16 runs of 1.6e9 collisions, about 6 min each on one core (50 min on two).
 run_name: sound_peaks_long
-sound_peaks:
-  systems:
-    hard_point: {rule: constant, gamma: "1/3", epsilon: 1.0}
+sound_peaks:   # merged into config/config.yaml's (its systems stay)
   n_particles: 100000
   t_max: 4.0e+4
   spacing: 500.0
