@@ -248,6 +248,8 @@ def sound_peak_run(n_particles, *, gamma, t_max, spacing, lags, n_bins, seed, ru
                                    "C of the Gibbs state"})  # fmt: skip
     out.attrs.update({
         "speed": float(modes.speeds[2]), "kpz_coupling": kpz_coupling(modes),
+        "kpz_coupling_gibbs": kpz_coupling(normal_modes(float(mass.mean()), 1.0, 1.0,
+                                                        heat_capacity)),
         "heat_capacity": heat_capacity, "mean_mass": float(mass.mean()),
         "collisions": int(ds.attrs["n_collisions"]),
         "collisions_per_second": float(ds.attrs["collisions_per_second"]),
