@@ -75,6 +75,26 @@ rule sound_peaks_figure:
         "../scripts/fig_sound_peaks.py"
 
 
+rule sound_peaks_compare:
+    """The systems side by side: widths over NFH's, z, the diffusive correction."""
+    input:
+        [f"{RESULTS}/sound_peaks/{system}.nc" for system in SOUND_PEAK_SYSTEMS],
+    output:
+        report(
+            f"{RESULTS}/figures/sound_peaks_compare.png",
+            caption="../report/sound_peaks_compare.rst",
+            category="Sound peaks (KPZ)",
+            subcategory="comparison",
+        ),
+        f"{RESULTS}/figures/sound_peaks_compare.pdf",
+    log:
+        f"{RESULTS}/logs/sound_peaks_compare.log",
+    threads: 1
+    script:
+        "../scripts/fig_sound_peaks_compare.py"
+
+
 register_targets(
     [figure_pair(f"sound_peaks_{system}") for system in SOUND_PEAK_SYSTEMS]
+    + [figure_pair("sound_peaks_compare")]
 )
