@@ -278,3 +278,18 @@ SWEEP_FIGURES = {
 def sweep_figure_points(figure):
     sweep, choose = SWEEP_FIGURES[figure]
     return [f"{RESULTS}/spheres/points/{p.name}.nc" for p in choose(SPHERE_SWEEPS[sweep])]
+
+
+def sound_peak_realisations(system):
+    """The runs of one system of the sound-peak stage (rule sound_peaks_run)."""
+    return [f"{RESULTS}/sound_peaks/{system}/r{k}.nc"
+            for k in range(config["sound_peaks"]["realisations"])]  # fmt: skip
+
+
+def sound_peak_fit(wildcards):
+    """The p_beta fit an approximate-rule system of the sound-peak stage reads (none for
+    the others)."""
+    spec = config["sound_peaks"]["systems"][wildcards.system]
+    if spec["rule"] != "approximate":
+        return []
+    return [f"{RESULTS}/pbeta/fit_{gamma_tag(spec['gamma'])}.nc"]

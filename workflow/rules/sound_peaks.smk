@@ -5,19 +5,6 @@ SOUND_PEAKS = config["sound_peaks"]
 SOUND_PEAK_SYSTEMS = list(SOUND_PEAKS["systems"])
 
 
-def sound_peak_realisations(system):
-    return [f"{RESULTS}/sound_peaks/{system}/r{k}.nc"
-            for k in range(SOUND_PEAKS["realisations"])]  # fmt: skip
-
-
-def sound_peak_fit(wildcards):
-    """The p_beta fit an approximate-rule system reads (none for the others)."""
-    spec = SOUND_PEAKS["systems"][wildcards.system]
-    if spec["rule"] != "approximate":
-        return []
-    return [f"{RESULTS}/pbeta/fit_{gamma_tag(spec['gamma'])}.nc"]
-
-
 rule sound_peaks_run:
     """Normal-mode correlations S_alpha(x, tau) of one equilibrium run."""
     input:
