@@ -368,9 +368,25 @@ def collapse(runs, *, window=5.0, y_max=4.0, n_y=161, n_k=24):
     lam, speed = first.attrs["kpz_coupling"], first.attrs["speed"]
     x = first.x.values
     lags = first.lag.values
-    peaks = np.array([0.5 * (r.correlation.sel(mode="sound_right").values
-                             + _mirror(r.correlation.sel(mode="sound_left").values))
-                      for r in runs])  # fmt: skip
+    correlations = [r.correlation.values for r in runs]
+    extra = {}
+    if first.attrs.get("susceptibility_used") == "measured":
+        # One run's C is noisy (its large-scale heat-mode fluctuations hardly change over
+        # a run); normalise every run's modes by the mean over the runs instead.
+        susceptibility = np.mean([r.susceptibility.values for r in runs], axis=0)
+        modes = normal_modes(first.attrs["mean_mass"], 1.0, 1.0, first.attrs["heat_capacity"],
+                             susceptibility=susceptibility)  # fmt: skip
+        lam = kpz_coupling(modes)
+        length = float(first.attrs["n_particles"])
+        correlations = [project_modes(r.field_correlation.values, modes, length) for r in runs]
+        spread = np.std([r.susceptibility.values for r in runs], axis=0, ddof=1)
+        extra = {"susceptibility": (("field", "field_"), susceptibility, {"units": "1",
+                     "long_name": "measured C, mean over the realisations"}),
+                 "susceptibility_err": (("field", "field_"), spread / np.sqrt(len(runs)),
+                     {"units": "1", "long_name": "its standard error"})}  # fmt: skip
+    index = {name: k for k, name in enumerate(MODES)}
+    peaks = np.array([0.5 * (c[index["sound_right"]] + _mirror(c[index["sound_left"]]))
+                      for c in correlations])  # fmt: skip
     m = len(runs)
     mean = peaks.mean(axis=0)
     error = peaks.std(axis=0, ddof=1) / np.sqrt(m) if m > 1 else np.full_like(mean, np.nan)
@@ -466,18 +482,21 @@ def collapse(runs, *, window=5.0, y_max=4.0, n_y=161, n_k=24):
             "long_name": "NFH: (q_half/k)^(3/2)/lambda_s"}),
         "amplitude": (("lag_positive", "k"), amplitude, {"units": "1", "long_name":
             "|S_+(k, tau)| over the peak's window"}),
+        **extra,
         "max_deviation": ("lag", deviation, {"units": "1",
             "long_name": "max |scaled - f_KPZ| over |y| <= y_max"}),
     })  # fmt: skip
     return xr.Dataset(
         data,
-        coords={"lag": first.lag, "x": first.x, "y": ("y", y, {"units": "1",
+        coords={**({"field": first.field, "field_": first.field_} if extra else {}),
+                "lag": first.lag, "x": first.x, "y": ("y", y, {"units": "1",
                 "long_name": "y = (x - c tau)/(lambda_s tau)^(2/3)"}),
                 "k": ("k", k, {"units": "N/L", "long_name": "wavenumber k"}),
                 "lag_positive": ("lag_positive", lags[positive], {"units": time_unit,
                     "long_name": "lag tau > 0"})},
         attrs={
             "kpz_coupling": lam, "speed": speed, "realisations": m,
+            "kpz_coupling_gibbs": first.attrs.get("kpz_coupling_gibbs", lam),
             "width_exponent": float(fit.slope), "width_exponent_err": float(fit.stderr),
             "dynamic_exponent": float(1 / fit.slope),
             "dynamic_exponent_err": float(fit.stderr / fit.slope**2),
