@@ -297,6 +297,8 @@ def test_width_models_recover_the_law_they_were_drawn_from():
     out = _width_models(lags, width, 1e-3 * width, lam)
     assert out["crossover_coefficient"] == pytest.approx(d, rel=1e-9)
     assert out["crossover_chi2"] == pytest.approx(0.0, abs=1e-12)
+    ratio = width**2 / (KPZ_VARIANCE * (lam * lags) ** (4 / 3)) - 1
+    np.testing.assert_allclose(ratio, (out["crossover_time"] / lags) ** (1 / 3), rtol=1e-9)
     assert out["diffusive_chi2"] > 100 and out["kpz_free_chi2"] > 100
     pure = np.sqrt(KPZ_VARIANCE * (lam * lags) ** (4 / 3))
     out = _width_models(lags, pure, 1e-3 * pure, lam)

@@ -324,7 +324,8 @@ def _width_models(lags, width, width_err, lam):
     least squares (σ² errors 2σ δσ): NFH plus diffusion, σ² = 0.510523 (λ_s τ)^{4/3} + 2Dτ
     (the real-space form of Γ(k) = B k^{3/2} + D k² with B from NFH); pure diffusion,
     σ² = 2D'τ; KPZ with a free λ, σ² = 0.510523 (λτ)^{4/3}. Returns D, D', λ with
-    errors and each law's χ² per degree of freedom."""
+    errors, each law's χ² per degree of freedom, and the crossover lag τ_× at which the
+    diffusive term equals NFH's (σ²/σ²_KPZ − 1 = (τ_×/τ)^{1/3})."""
     var, err = width**2, 2 * width * width_err
     if not np.all(np.isfinite(err)) or np.any(err <= 0) or lags.size < 2:
         return {}
@@ -345,6 +346,10 @@ def _width_models(lags, width, width_err, lam):
         out[f"{name}_coefficient"] = float(coefficient)
         out[f"{name}_coefficient_err"] = float(coefficient_err)
         out[f"{name}_chi2"] = chi2
+    # σ²/σ²_KPZ − 1 = 2Dτ/(0.510523 (λ_s τ)^{4/3}) = (τ_×/τ)^{1/3}: the lag at which the
+    # diffusive term equals NFH's, and past which it fades only like τ^{−1/3}
+    d = out["crossover_coefficient"]
+    out["crossover_time"] = float((2 * d / (KPZ_VARIANCE * lam ** (4 / 3))) ** 3) if d > 0 else 0.0
     return out
 
 
