@@ -8,7 +8,9 @@ points with N_mod-mode baths would give:
 * gaps between neighbours: exponential (var/mean² = 1), uncorrelated;
 * √m v of each rod type: Gaussian (excess kurtosis 0);
 * each rod's bath: N_mod T_B the energy of N_mod oscillators, Gamma(N_mod) distributed
-  (var/mean² = 1/N_mod), and uncorrelated with the rod's kinetic energy m v².
+  (var/mean² = 1/N_mod), and uncorrelated with the rod's kinetic energy m v²;
+* the correlations of gaps j apart, and S(k → 0) = var/mean² (1 + 2 Σ_{j ≤ 50} ρ_j) from
+  them (1 for independent exponential gaps).
 
 Prints each statistic as mean ± standard error over the snapshots. About 4 min on one
 core.
@@ -55,7 +57,10 @@ def main(argv=None):
             "excess kurtosis of sqrt(m) v, shorter rods (Gibbs 0)": [],
             "excess kurtosis of sqrt(m) v, longer rods (Gibbs 0)": [],
             f"bath var/mean^2 (Gibbs 1/N_mod = {1 / args.n_modes:g})": [],
-            "corr(m v^2, T_B) (Gibbs 0)": [], "mean T_B / mean m v^2 (Gibbs 1)": []}  # fmt: skip
+            "corr(m v^2, T_B) (Gibbs 0)": [], "mean T_B / mean m v^2 (Gibbs 1)": [],
+            "gap correlation at lag 2 (Gibbs 0)": [], "gap correlation at lag 3 (Gibbs 0)": [],
+            "sum of gap correlations, lags 1-50 (Gibbs 0)": [],
+            "S(k -> 0) from the gaps, var/mean^2 (1 + 2 sum) (Gibbs 1)": []}  # fmt: skip
     values = list(rows.values())
     for xs, vs, bs in zip(x, v, bath, strict=True):
         ordered = np.sort(xs)  # positions mod L: the ring order, as rods cannot pass
@@ -68,6 +73,15 @@ def main(argv=None):
         values[4].append(bs.var() / bs.mean() ** 2)
         values[5].append(np.corrcoef(mass * vs**2, bs)[0, 1])
         values[6].append(bs.mean() / np.mean(mass * vs**2))
+        # S(k → 0) of points on a line is the gaps' var/mean² times (1 + 2 Σ_j ρ_j), ρ_j
+        # the correlation of gaps j apart: anticorrelated gaps make S < 1 with Poisson-like
+        # single gaps
+        d = g - g.mean()
+        rho = np.array([np.mean(d * np.roll(d, -j)) for j in range(1, 51)]) / d.var()
+        values[7].append(rho[1])
+        values[8].append(rho[2])
+        values[9].append(rho.sum())
+        values[10].append(g.var() / g.mean() ** 2 * (1 + 2 * rho.sum()))
     for name, vals in rows.items():
         print(f"{name}: {_mean_err(vals)}")
 
