@@ -304,3 +304,18 @@ def test_width_models_recover_the_law_they_were_drawn_from():
     out = _width_models(lags, pure, 1e-3 * pure, lam)
     assert out["kpz_free_coefficient"] == pytest.approx(lam, rel=1e-9)
     assert out["crossover_coefficient"] == pytest.approx(0.0, abs=1e-9)
+
+
+def test_an_approximate_rule_system_needs_the_fit_of_its_gamma():
+    from pathlib import Path
+
+    import yaml
+
+    from restitution.config import ConfigError, check_config
+
+    path = Path(__file__).resolve().parents[1] / "config" / "config.yaml"
+    config = yaml.safe_load(path.read_text())
+    check_config(config)  # the default config: its rods' gammas are fitted
+    config["sound_peaks"]["systems"] = {"rods": {"rule": "approximate", "gamma": "2/3"}}
+    with pytest.raises(ConfigError, match="sound_peaks.systems.rods.gamma"):
+        check_config(config)
