@@ -75,17 +75,19 @@ def check_config(config: Mapping[str, Any]) -> None:
             )
     if "sound_peaks" in config:
         _check_sound_peaks(config["sound_peaks"])
-        fitted = [parse_gamma(g) for g in config.get("pbeta", {}).get("gammas", [])]
         for name, spec in config["sound_peaks"]["systems"].items():
-            if spec["rule"] == "approximate" and parse_gamma(spec["gamma"]) not in fitted:
-                _fail(f"sound_peaks.systems.{name}.gamma", f"{spec['gamma']} must be one of "
-                      "pbeta.gammas, whose fit the approximate rule reads")  # fmt: skip
+            if spec["rule"] == "approximate":
+                _check_fitted(f"sound_peaks.systems.{name}.gamma", spec["gamma"], config)
     if "gas" in config:
         _check_gas(config["gas"])
-        ratios = [parse_gamma(g) for g in config.get("pbeta", {}).get("gammas", [])]
-        if parse_gamma(config["gas"]["gamma"]) not in ratios:
-            _fail("gas.gamma", f"{config['gas']['gamma']} must be one of pbeta.gammas, whose "
-                  "fit the approximate rule reads")  # fmt: skip
+        _check_fitted("gas.gamma", config["gas"]["gamma"], config)
+
+
+def _check_fitted(key: str, gamma: Any, config: Mapping[str, Any]) -> None:
+    """The approximate rule reads the p_beta fit of its gamma: it must be in pbeta.gammas."""
+    fitted = [parse_gamma(g) for g in config.get("pbeta", {}).get("gammas", [])]
+    if parse_gamma(gamma) not in fitted:
+        _fail(key, f"{gamma} must be one of pbeta.gammas, whose fit the approximate rule reads")
 
 
 def _check_gas(gas: Mapping[str, Any]) -> None:
