@@ -27,7 +27,7 @@ from scipy import stats
 
 from restitution.gas import simulate
 from restitution.gas.benchmark import DEFAULT_PBETA
-from restitution.rods.ratios import parse_gamma
+from restitution.gas.simulation import rod_masses
 
 
 def _mean_err(values):
@@ -51,8 +51,7 @@ def main(argv=None):
                   snapshot_times=list(times))  # fmt: skip
     print(f"{ds.attrs['status']}: {ds.attrs['n_collisions']} collisions")
     x, v, bath = ds.position.values, ds.velocity.values, ds.bath_temperature.values
-    ratio = parse_gamma(ds.attrs["gamma"])  # masses Γ₁ (even rods) and Γ₂ (odd)
-    mass = np.where(np.arange(n) % 2 == 0, ratio.period_short, ratio.period_long)
+    mass = rod_masses(n, ds.attrs["gamma"])  # Γ₁ (even rods) and Γ₂ (odd)
     rows = {"gap var/mean^2 (Gibbs 1)": [], "neighbour-gap correlation (Gibbs 0)": [],
             "excess kurtosis of sqrt(m) v, shorter rods (Gibbs 0)": [],
             "excess kurtosis of sqrt(m) v, longer rods (Gibbs 0)": [],

@@ -42,7 +42,8 @@ from .ring import (
 )
 from .rules import RULES, CollisionRules, collision_rules
 
-__all__ = ["DEFAULT_N_MODES", "GasRun", "accumulate_density_modes", "prepare_run", "simulate"]
+__all__ = ["DEFAULT_N_MODES", "GasRun", "accumulate_density_modes", "prepare_run", "rod_masses",
+           "simulate"]  # fmt: skip
 
 log = logging.getLogger(__name__)
 
@@ -92,8 +93,15 @@ def accumulate_density_modes(state, t, length, out):
         out[m] = complex(sr, si)
 
 
+def rod_masses(n_particles, gamma):
+    """Masses of the N rods on the ring, types alternating: Γ₁ (the shorter, even index)
+    and Γ₂, in units of the reduced mass μ (ch. 3.2.1)."""
+    ratio = parse_gamma(gamma)
+    return np.where(np.arange(n_particles) % 2 == 0, ratio.period_short, ratio.period_long)
+
+
 def _initial_state(n, ratio, initial, rng):
-    mass = np.where(np.arange(n) % 2 == 0, ratio.period_short, ratio.period_long)
+    mass = rod_masses(n, ratio)
     x = np.sort(rng.uniform(0.0, n, n))
     v = rng.standard_normal(n) / np.sqrt(mass)
     v -= np.sum(mass * v) / np.sum(mass)  # zero total momentum

@@ -30,7 +30,6 @@ import numpy as np
 import xarray as xr
 from scipy import optimize, stats
 
-from ..rods.ratios import parse_gamma
 from .hydrodynamics import (
     FIELDS,
     MODES,
@@ -41,7 +40,7 @@ from .hydrodynamics import (
     normal_modes,
 )
 from .kpz import kpz_scaling_function
-from .simulation import simulate
+from .simulation import rod_masses, simulate
 
 __all__ = ["collapse", "conserved_fields", "field_correlations", "measured_susceptibility",
            "mode_correlations", "peak_moments", "project_modes", "sound_peak_run"]  # fmt: skip
@@ -211,7 +210,6 @@ def sound_peak_run(n_particles, *, gamma, t_max, spacing, lags, n_bins, seed, ru
     in the attributes the theory's speed c and λ_s, the run's collisions, collisions
     per second and wall time.
     """
-    ratio = parse_gamma(gamma)
     times = warmup + np.arange(0.0, t_max + 0.5 * spacing, spacing)
     kwargs = dict(simulate_kwargs)
     if n_modes is not None:
@@ -222,7 +220,7 @@ def sound_peak_run(n_particles, *, gamma, t_max, spacing, lags, n_bins, seed, ru
                   snapshot_times=times, n_log_times=2, n_linear_times=2, **kwargs)  # fmt: skip
     if ds.attrs["status"] != "completed":
         raise RuntimeError(f"the run stopped early: {ds.attrs['status']}")
-    mass = np.where(np.arange(n_particles) % 2 == 0, ratio.period_short, ratio.period_long)
+    mass = rod_masses(n_particles, gamma)
     elastic = rule == "constant"
     internal = None if elastic else ds.attrs["n_modes"] * ds.bath_temperature.values
     fields = np.array([
