@@ -398,17 +398,36 @@ def collapse(runs, *, window=5.0, y_max=4.0, n_y=161, n_k=24):
     def gaussian(u):
         return np.exp(-0.5 * u**2 / KPZ_VARIANCE) / np.sqrt(2 * np.pi * KPZ_VARIANCE)
 
-    rows, scaled, scaled_err = [], [], []
-    for i, lag in enumerate(lags):
-        if lag <= 0:
-            rows.append([np.nan] * 15)
-            scaled.append(np.full(n_y, np.nan))
-            scaled_err.append(np.full(n_y, np.nan))
-            continue
-        sigma = np.sqrt(KPZ_VARIANCE) * (lam * lag) ** (2 / 3)
+    length, time_unit = "L/N", "L sqrt(mu/T0)/N"
+    columns = {  # per lag: name -> (units, long name)
+        "peak_weight": ("1", "weight of the sound peak in the window"),
+        "peak_weight_err": ("1", "its standard error"),
+        "peak_centre": (length, "centre of the sound peak"),
+        "peak_centre_err": (length, "its standard error"),
+        "peak_variance": (f"({length})^2", "variance of the sound peak in the window"),
+        "peak_variance_err": (f"({length})^2", "its standard error"),
+        "fitted_coupling": (f"(L/N)^(3/2) / ({time_unit})", "lambda of the least-squares KPZ form"),
+        "fitted_speed": ("sqrt(T0/mu)", "c of the least-squares KPZ form"),
+        "chi2_kpz": ("1", "chi2 per degree of freedom of the KPZ form"),
+        "chi2_gaussian": ("1", "chi2 per degree of freedom of a Gaussian of unit weight"),
+        "kpz_width": (length, "KPZ width sqrt(0.510523) (lambda_s tau)^(2/3)"),
+        "window_bins": ("1", "bins in the window"),
+        "fitted_width": (length, "standard deviation of the least-squares KPZ form"),
+        "gaussian_width": (length, "standard deviation of the least-squares Gaussian"),
+        "fitted_width_err": (length, "its standard error (scatter of the realisations' fits)"),
+    }
+    per_lag = {name: np.full(lags.size, np.nan) for name in columns}
+    positive = lags > 0
+    scaled, scaled_err = np.full((2, lags.size, n_y), np.nan)
+
+    def kpz_width(coupling, lag):
+        return np.sqrt(KPZ_VARIANCE) * (coupling * lag) ** (2 / 3)
+
+    for i in np.flatnonzero(positive):
+        lag = lags[i]
+        sigma = kpz_width(lam, lag)
         inside = np.abs(x - speed * lag) <= window * sigma
         moments = np.array([peak_moments(p[i], x, speed * lag, window * sigma) for p in peaks])
-        weight, centre, variance = moments.mean(axis=0)
         moment_err = moments.std(axis=0, ddof=1) / np.sqrt(m) if m > 1 else [np.nan] * 3
         err = error[i, inside] if m > 1 else np.full(inside.sum(), 1.0)
         err = np.where(err > 0, err, np.nanmedian(err))
@@ -416,28 +435,30 @@ def collapse(runs, *, window=5.0, y_max=4.0, n_y=161, n_k=24):
                                            kpz_scaling_function, [lam, speed])  # fmt: skip
         (lam_gauss, _), chi2_gauss = _peak_fit(x[inside], mean[i, inside], err, lag, gaussian,
                                                [lam, speed])  # fmt: skip
-        # each realisation's own least-squares width, for the width's error
-        each = [np.nan]
-        if m > 1:
+        if m > 1:  # each realisation's own least-squares width, for the width's error
             guess = [lam_fit, c_fit]
             each = [_peak_fit(x[inside], p[i, inside], err * np.sqrt(m), lag,
                               kpz_scaling_function, guess)[0][0] for p in peaks]  # fmt: skip
-        widths = np.sqrt(KPZ_VARIANCE) * (np.array(each) * lag) ** (2 / 3)
-        width_err = widths.std(ddof=1) / np.sqrt(m) if m > 1 else np.nan
-        rows.append([weight, moment_err[0], centre, moment_err[1], variance, moment_err[2],
-                     lam_fit, c_fit, chi2, chi2_gauss, sigma, int(inside.sum()),
-                     np.sqrt(KPZ_VARIANCE) * (lam_fit * lag) ** (2 / 3),
-                     np.sqrt(KPZ_VARIANCE) * (lam_gauss * lag) ** (2 / 3), width_err])  # fmt: skip
+            per_lag["fitted_width_err"][i] = kpz_width(np.array(each), lag).std(ddof=1) / np.sqrt(m)
+        values = dict(zip(("peak_weight", "peak_centre", "peak_variance"), moments.mean(axis=0),
+                          strict=True))  # fmt: skip
+        values |= dict(zip(("peak_weight_err", "peak_centre_err", "peak_variance_err"),
+                           moment_err, strict=True))  # fmt: skip
+        values |= {"fitted_coupling": lam_fit, "fitted_speed": c_fit, "chi2_kpz": chi2,
+                   "chi2_gaussian": chi2_gauss, "kpz_width": sigma, "window_bins": inside.sum(),
+                   "fitted_width": kpz_width(lam_fit, lag),
+                   "gaussian_width": kpz_width(lam_gauss, lag)}  # fmt: skip
+        for name, value in values.items():
+            per_lag[name][i] = value
         scale = (lam * lag) ** (2 / 3)
         u = (x - speed * lag) / scale
-        scaled.append(np.interp(y, u, scale * mean[i]))
-        scaled_err.append(np.interp(y, u, scale * error[i]))
-    rows = np.array(rows, dtype=float)
-    positive = lags > 0
+        scaled[i] = np.interp(y, u, scale * mean[i])
+        scaled_err[i] = np.interp(y, u, scale * error[i])
     # z from the least-squares widths: the window's variance weights the noisy tails by x²
-    fit = stats.linregress(np.log(lags[positive]), np.log(rows[positive, 12]))
-    sigma = np.sqrt(KPZ_VARIANCE) * (lam * lags[positive]) ** (2 / 3)
-    crossover = _width_models(lags[positive], rows[positive, 12], rows[positive, 14], lam)
+    fit = stats.linregress(np.log(lags[positive]), np.log(per_lag["fitted_width"][positive]))
+    sigma = per_lag["kpz_width"][positive]
+    crossover = _width_models(lags[positive], per_lag["fitted_width"][positive],
+                              per_lag["fitted_width_err"][positive], lam)  # fmt: skip
     q_half = _kpz_half_wavenumber()
     k = np.geomspace(0.5 * q_half / (sigma[-1] / np.sqrt(KPZ_VARIANCE)),
                      2.0 * q_half / (sigma[0] / np.sqrt(KPZ_VARIANCE)), n_k)  # fmt: skip
@@ -447,36 +468,17 @@ def collapse(runs, *, window=5.0, y_max=4.0, n_y=161, n_k=24):
     k_fit = stats.linregress(np.log(k[found]), np.log(tau_half[found])) if found.sum() > 2 else None
     kpz = kpz_scaling_function(y)
     deviation = np.full(lags.size, np.nan)
-    deviation[positive] = np.nanmax(np.abs(np.array(scaled)[positive] - kpz), axis=1)
-    length, time_unit = "L/N", "L sqrt(mu/T0)/N"
-    coupling = f"(L/N)^(3/2) / ({time_unit})"
-    columns = [  # name, units, long name
-        ("peak_weight", "1", "weight of the sound peak in the window"),
-        ("peak_weight_err", "1", "its standard error"),
-        ("peak_centre", length, "centre of the sound peak"),
-        ("peak_centre_err", length, "its standard error"),
-        ("peak_variance", f"({length})^2", "variance of the sound peak in the window"),
-        ("peak_variance_err", f"({length})^2", "its standard error"),
-        ("fitted_coupling", coupling, "lambda of the least-squares KPZ form"),
-        ("fitted_speed", "sqrt(T0/mu)", "c of the least-squares KPZ form"),
-        ("chi2_kpz", "1", "chi2 per degree of freedom of the KPZ form"),
-        ("chi2_gaussian", "1", "chi2 per degree of freedom of a Gaussian of unit weight"),
-        ("kpz_width", length, "KPZ width sqrt(0.510523) (lambda_s tau)^(2/3)"),
-        ("window_bins", "1", "bins in the window"),
-        ("fitted_width", length, "standard deviation of the least-squares KPZ form"),
-        ("gaussian_width", length, "standard deviation of the least-squares Gaussian"),
-        ("fitted_width_err", length, "its standard error (scatter of the realisations' fits)"),
-    ]
-    data = {name: ("lag", rows[:, k], {"units": units, "long_name": long_name})
-            for k, (name, units, long_name) in enumerate(columns)}  # fmt: skip
+    deviation[positive] = np.nanmax(np.abs(scaled[positive] - kpz), axis=1)
+    data = {name: ("lag", per_lag[name], {"units": units, "long_name": long_name})
+            for name, (units, long_name) in columns.items()}  # fmt: skip
     data.update({
         "correlation": (("lag", "x"), mean, {"units": "N/L", "long_name":
             "S_+(x, tau), parity- and realisation-averaged"}),
         "correlation_err": (("lag", "x"), error, {"units": "N/L", "long_name":
             "its standard error over realisations"}),
-        "scaled": (("lag", "y"), np.array(scaled), {"units": "1", "long_name":
+        "scaled": (("lag", "y"), scaled, {"units": "1", "long_name":
             "(lambda_s tau)^(2/3) S_+ at y = (x - c tau)/(lambda_s tau)^(2/3)"}),
-        "scaled_err": (("lag", "y"), np.array(scaled_err), {"units": "1", "long_name":
+        "scaled_err": (("lag", "y"), scaled_err, {"units": "1", "long_name":
             "its standard error"}),
         "kpz": ("y", kpz, {"units": "1", "long_name": "f_KPZ(y) (Praehofer-Spohn)"}),
         "half_decay_time": ("k", tau_half, {"units": time_unit, "long_name":
