@@ -4,8 +4,9 @@ base_seed: 2000
 
 pbeta:
   # Length ratios l1/l2 = p/s. 4/5 is the thesis' case (Fig. 2.2); 1/2 is Fig. 2.1's;
-  # 1 is the exactly solvable check p_beta = delta(eps - 1) (eq. 2.38).
-  gammas: ["4/5", "1/2", "1"]
+  # 1 is the exactly solvable check p_beta = delta(eps - 1) (eq. 2.38); 1/3 (mass
+  # ratio 3) feeds the sound peaks' rods at the Mendl-Spohn ratio (beyond the thesis).
+  gammas: ["4/5", "1/2", "1", "1/3"]
   beta: {min: 0.1, max: 100.0, count: 16}   # log-spaced
   samples_per_beta: 100000
   # Grid points per unit tau, at least: where the solver's default grid is finer (small
@@ -154,12 +155,13 @@ sound_peaks:
   # docs/sound-peaks.md). Each system is a gas rule and length ratio: the elastic
   # alternating-mass hard-point gas ("constant" with epsilon 1; masses 4/3 and 4 at
   # gamma 1/3, the Mendl-Spohn testbed), and the vibrating rods (approximate rule,
-  # gas.n_modes modes, p_beta fitted for their gamma) at mass ratios 2 (gamma 1/2) and
-  # 1.25 (the thesis' 4/5), their modes normalised by the susceptibility each run
+  # gas.n_modes modes, p_beta fitted for their gamma) at mass ratios 3 (gamma 1/3), 2
+  # (1/2) and 1.25 (the thesis' 4/5), their modes normalised by the susceptibility each run
   # measures (their stationary state is not Gibbs) after a warm-up from the Gibbs start.
   # One job per realisation: at these sizes 4-5e8 collisions, 1.5-2.5 min on one core.
   systems:
     hard_point: {rule: constant, gamma: "1/3", epsilon: 1.0}
+    rods_1_3: {rule: approximate, gamma: "1/3", susceptibility: measured, warmup: 2000.0}
     rods_1_2: {rule: approximate, gamma: "1/2", susceptibility: measured, warmup: 2000.0}
     rods_4_5: {rule: approximate, gamma: "4/5", susceptibility: measured, warmup: 2000.0}
   n_particles: 100000

@@ -4,6 +4,7 @@ import numpy as np
 import pytest
 
 from restitution.config import ConfigError, beta_grid, check_config
+from restitution.rods.grid import default_resolution
 from restitution.rods.monte_carlo import pbeta_histograms, summarize_samples
 
 
@@ -18,6 +19,17 @@ def test_histogram_normalised_and_moments():
     assert (ds.min_epsilon >= 1 / 8 - 1e-12).all() and (ds.max_epsilon <= 8 + 1e-12).all()
     for name, var in {**ds.data_vars, **ds.coords}.items():
         assert var.attrs.get("units") and var.attrs.get("long_name"), name
+
+
+def test_resolution_is_rounded_up_to_the_grid_of_each_gamma():
+    # 3200 is a multiple of p s = 20 (γ = 4/5), not of 3 (γ = 1/3): the memory shifts of
+    # (2.18) land on the grid only at a multiple, so the next one up is used and recorded
+    for gamma, want in (("4/5", 3200), ("1/3", 3201)):
+        ds = pbeta_histograms(gamma, [10.0], 20, seeds=[3], bins=10, resolution=3200)
+        assert int(ds.resolution.values[0]) == want
+    # a β small enough that the default grid is finer than the request keeps the default
+    ds = pbeta_histograms("1/3", [0.1], 5, seeds=[3], bins=10, resolution=3200)
+    assert int(ds.resolution.values[0]) == default_resolution("1/3", 0.1) > 3201
 
 
 def test_samples_outside_range_are_an_error_not_clipped():
@@ -46,7 +58,6 @@ def _config(**pbeta):
         ({"gammas": ["5/4"]}, "pbeta.gammas[0]"),
         ({"gammas": ["4/5", "8/10"]}, "pbeta.gammas"),
         ({"beta": {"min": 10.0, "max": 1.0, "count": 3}}, "pbeta.beta"),
-        ({"resolution": 30}, "pbeta.resolution"),
         ({"benchmark": {"gamma": "4/5", "betas": [1.0], "resolutions": [60],
                         "samples": 5, "reference_resolution": 800,
                       "sampler_samples": 100, "small_beta": _SMALL}},

@@ -270,6 +270,7 @@ def _peaks_config(**change):
     ("change", "key"),
     [
         ({"n_particles": 2001}, "sound_peaks.n_particles"),
+        ({"compare": ["hard_point", "nope"]}, r"sound_peaks.compare\[1\]"),
         ({"bin_width": 3.0}, "sound_peaks.bin_width"),
         ({"t_max": 205.0}, "sound_peaks.t_max"),
         ({"lags": [20.0, 55.0]}, r"sound_peaks.lags\[1\]"),

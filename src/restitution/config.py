@@ -74,7 +74,7 @@ def check_config(config: Mapping[str, Any]) -> None:
                 "spheres.fig_5_1.m", f"{fig['m']} must lie in [-n, n] = [{-fig['n']}, {fig['n']}]"
             )
     if "sound_peaks" in config:
-        _check_sound_peaks(config["sound_peaks"])
+        _check_sound_peaks(config["sound_peaks"], config.get("gas", {}).get("n_modes"))
         for name, spec in config["sound_peaks"]["systems"].items():
             if spec["rule"] == "approximate":
                 _check_fitted(f"sound_peaks.systems.{name}.gamma", spec["gamma"], config)
@@ -118,10 +118,6 @@ def _check_pbeta(pbeta: Mapping[str, Any]) -> None:
         _fail("pbeta.beta", f"min = {beta['min']} must be <= max = {beta['max']}")
     if beta["count"] == 1 and beta["min"] != beta["max"]:
         _fail("pbeta.beta.count", "is 1, so min and max must be equal")
-    if pbeta["resolution"] is not None:
-        for i, ratio in enumerate(ratios):
-            _resolution(f"pbeta.resolution (for pbeta.gammas[{i}] = {ratio})",
-                        pbeta["resolution"], ratio)  # fmt: skip
     traj = pbeta["trajectory"]
     ratio = _gamma("pbeta.trajectory.gamma", traj["gamma"])
     _resolution("pbeta.trajectory.resolution", traj["resolution"], ratio)
@@ -143,11 +139,14 @@ def _check_pbeta(pbeta: Mapping[str, Any]) -> None:
         _fail("pbeta.benchmark.small_beta.gamma", "gamma = 1 has no grid atom to measure")
 
 
-def _check_sound_peaks(peaks: Mapping[str, Any]) -> None:
+def _check_sound_peaks(peaks: Mapping[str, Any], n_modes: int | None = None) -> None:
+    """``n_modes``: the rods' N_mod where a system names none (``gas.n_modes``)."""
     import math
 
     from .gas.hydrodynamics import kpz_coupling, normal_modes
     from .gas.simulation import DEFAULT_N_MODES
+
+    n_modes = DEFAULT_N_MODES if n_modes is None else n_modes
 
     n = peaks["n_particles"]
     if n % 2:
@@ -171,9 +170,7 @@ def _check_sound_peaks(peaks: Mapping[str, Any]) -> None:
             _fail(f"{key}.epsilon", "only epsilon = 1 (elastic) has an equilibrium to correlate")
         if spec["rule"] != "constant" and ratio.p == ratio.s:
             _fail(f"{key}.gamma", "gamma = 1 makes every collision elastic; use p < s")
-        heat_capacity = (
-            0.5 if spec["rule"] == "constant" else 0.5 + spec.get("n_modes", DEFAULT_N_MODES)
-        )
+        heat_capacity = 0.5 if spec["rule"] == "constant" else 0.5 + spec.get("n_modes", n_modes)
         modes = normal_modes(0.5 * (ratio.period_short + ratio.period_long), 1.0, 1.0,
                              heat_capacity)  # fmt: skip
         lag = max(peaks["lags"])
@@ -183,6 +180,10 @@ def _check_sound_peaks(peaks: Mapping[str, Any]) -> None:
             _fail("sound_peaks.lags", f"the largest lag {lag} carries the sound peak of {name} "
                   f"and its window to {reach:.0f} > L/2 = {n / 2:g}, where the two peaks "
                   "meet across the ring; use smaller lags or more particles")  # fmt: skip
+    for i, name in enumerate(peaks.get("compare") or []):
+        if name not in peaks["systems"]:
+            _fail(f"sound_peaks.compare[{i}]", f"{name!r} is not one of sound_peaks.systems "
+                  f"({', '.join(peaks['systems'])})")  # fmt: skip
 
 
 def _check_rod_modes(rod_modes: Mapping[str, Any]) -> None:

@@ -3,6 +3,8 @@
 
 SOUND_PEAKS = config["sound_peaks"]
 SOUND_PEAK_SYSTEMS = list(SOUND_PEAKS["systems"])
+# The comparison figure's systems, in its order (default: all).
+SOUND_PEAK_COMPARED = SOUND_PEAKS.get("compare") or SOUND_PEAK_SYSTEMS
 
 
 rule sound_peaks_run:
@@ -65,7 +67,7 @@ rule sound_peaks_figure:
 rule sound_peaks_compare:
     """The systems side by side: widths over NFH's, z, the diffusive correction."""
     input:
-        [f"{RESULTS}/sound_peaks/{system}.nc" for system in SOUND_PEAK_SYSTEMS],
+        [f"{RESULTS}/sound_peaks/{system}.nc" for system in SOUND_PEAK_COMPARED],
     output:
         report(
             f"{RESULTS}/figures/sound_peaks_compare.png",

@@ -61,9 +61,10 @@ properties:
         minimum: 1
         description: >
           Grid points per unit time for solving the memory equation (2.18), at
-          least (a multiple of p*s for every gamma): at each beta the finer of this
-          and the solver's default grid (restitution.rods.grid.default_resolution)
-          is used. null: the solver's default everywhere.
+          least: rounded up to a multiple of p*s for each gamma (3200 is 3201 at
+          gamma 1/3), and at each beta the finer of this and the solver's default
+          grid (restitution.rods.grid.default_resolution) is used; the mc file
+          records the grid of every beta. null: the solver's default everywhere.
       bins:
         type: integer
         minimum: 2
@@ -306,6 +307,14 @@ properties:
         type: number
         exclusiveMinimum: 0
         description: Half-width of the peak's window in KPZ widths.
+      compare:
+        type: array
+        minItems: 1
+        uniqueItems: true
+        items: {type: string}
+        description: >
+          Systems the comparison figure shows, in order (default: every system);
+          each must be a key of systems.
   rod_modes:
     type: object
     description: >

@@ -17,7 +17,8 @@ if spec["rule"] == "approximate":
     extra["pbeta"] = pbeta_spec(read_dataset(snakemake.input[0]),
                                 snakemake.config["gas"]["pbeta_form"])  # fmt: skip
 ds = sound_peak_run(peaks["n_particles"], gamma=spec["gamma"], rule=spec["rule"],
-                    epsilon=spec.get("epsilon", 1.0), n_modes=spec.get("n_modes"),
+                    epsilon=spec.get("epsilon", 1.0),
+                    n_modes=spec.get("n_modes", snakemake.config["gas"]["n_modes"]),
                     susceptibility=spec.get("susceptibility", "gibbs"),
                     susceptibility_reach=spec.get("susceptibility_reach", 50.0),
                     warmup=spec.get("warmup", 0.0),

@@ -70,9 +70,11 @@ def pbeta_histograms(gamma, betas, n, *, seeds, bins, resolution=None, threads=N
     bins : int
         Histogram bins on [ξ, 1/ξ] (eq. 2.43), uniform in ε.
     resolution : int, optional
-        Grid points per unit τ, at least: where :func:`default_resolution` asks
-        for a finer grid (at small β, where Δτ = β/1600 keeps the grid atom at
-        ε = 1/ξ below 1 %) that is used. Default: :func:`default_resolution`.
+        Grid points per unit τ, at least: it is rounded up to a multiple of p s
+        (every memory shift of (2.18) on the grid; 3200 becomes 3201 at γ = 1/3),
+        and where :func:`default_resolution` asks for a finer grid (at small β,
+        where Δτ = β/1600 keeps the grid atom at ε = 1/ξ below 1 %) that is used.
+        The grid used at each β is returned. Default: :func:`default_resolution`.
     threads : int, optional
         Worker threads for :func:`sample_exact`.
     log : callable, optional
@@ -99,7 +101,8 @@ def pbeta_histograms(gamma, betas, n, *, seeds, bins, resolution=None, threads=N
     for i, (beta, seed) in enumerate(zip(betas, seeds, strict=True)):
         res = default_resolution(ratio, beta)
         if resolution is not None:
-            res = max(int(resolution), res)
+            unit = ratio.p * ratio.s
+            res = max(unit * -(-int(resolution) // unit), res)
         eps = sample_exact(ratio, beta, n, seed=seed, resolution=res, threads=threads)
         rows.append(summarize_samples(eps, edges))
         used.append(res)
