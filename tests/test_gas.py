@@ -205,12 +205,36 @@ def test_exact_rule_runs_and_conserves_energy():
     [({"n_particles": 101}, "even"), ({"rule": "magic"}, "rule"), ({"n_modes": 0}, "n_modes"),
      ({"t_max": -1.0}, "t_max"), ({"rule": "approximate"}, "pbeta"),
      ({"damping_time": 0.0}, "damping_time"), ({"initial": "hot"}, "initial"),
-     ({"epsilon": 1.5}, "epsilon must be in"), ({"epsilon": 0.0}, "epsilon must be in")],
+     ({"epsilon": 1.5}, "epsilon must be in"), ({"epsilon": 0.0}, "epsilon must be in"),
+     ({"bath_mixing": 1.5}, "bath_mixing"), ({"bath_mixing": -0.1}, "bath_mixing")],
 )  # fmt: skip
 def test_bad_arguments(kwargs, match):
     args = {"n_particles": 100, "rule": "constant", "t_max": 1.0, "seed": 0} | kwargs
     with pytest.raises(ValueError, match=match):
         simulate(args.pop("n_particles"), **args)
+
+
+@pytest.mark.parametrize("mixing", [1.0, 0.3, 0.0])
+def test_bath_mixing_sets_each_bath_by_its_rule(mixing):
+    """One collision of a constant-ε pair with unequal baths, against the update written
+    out: T_i' = (1 − w) T_i + w T̄ + (1 − ε²) E_tr / (2 N_mod), w = 1 being eq. (3.5);
+    the total energy E_tr + N_mod (T_i + T_j) is conserved for every w."""
+    eps, n_modes = 0.6, 4
+    run = prepare_run(2, rule="constant", epsilon=eps, seed=0, gamma="1/2", n_modes=n_modes,
+                      bath_mixing=mixing)  # fmt: skip
+    state = run.ring.state
+    state[:] = [[0.0, 0.0, 1.0, 0.3], [0.5, 0.0, -0.5, 1.7]]  # X, LAST, V, BATH
+    m = run.mass
+    before = 0.5 * np.sum(m * state[:, 2] ** 2) + n_modes * state[:, 3].sum()
+    e_tr = 0.5 * m[0] * m[1] / m.sum() * 1.5**2
+    init_queue(run.ring, run.queue, 0.0)
+    step = run.progress._replace(max_collisions=1)
+    assert run_events(run.ring, run.queue, run.rule, run.rules, step, 1e9) == COLLISION_LIMIT
+    share = (1 - eps**2) * e_tr / (2 * n_modes)
+    want = [(1 - mixing) * 0.3 + mixing * 1.0 + share, (1 - mixing) * 1.7 + mixing * 1.0 + share]
+    np.testing.assert_allclose(state[:, 3], want, rtol=1e-14)
+    after = 0.5 * np.sum(m * state[:, 2] ** 2) + n_modes * state[:, 3].sum()
+    assert after == pytest.approx(before, rel=1e-14)
 
 
 def test_constant_epsilon_above_one_would_make_baths_negative():

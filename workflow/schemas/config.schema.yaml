@@ -278,6 +278,14 @@ properties:
               type: number
               description: The constant rule's epsilon; only 1 (elastic) is an equilibrium.
             n_modes: {type: integer, minimum: 0}
+            bath_mixing:
+              type: number
+              minimum: 0
+              maximum: 1
+              description: >
+                Weight of the pair's mean bath temperature in each rod's new one after a
+                collision: 1 (default) is the thesis' eq. (3.5), 0 keeps each rod's own
+                bath (restitution.gas.simulate's bath_mixing).
             susceptibility:
               enum: [gibbs, measured]
               description: >

@@ -21,7 +21,7 @@ ds = sound_peak_run(peaks["n_particles"], gamma=spec["gamma"], rule=spec["rule"]
                     n_modes=spec.get("n_modes", snakemake.config["gas"]["n_modes"]),
                     susceptibility=spec.get("susceptibility", "gibbs"),
                     susceptibility_reach=spec.get("susceptibility_reach", 50.0),
-                    warmup=spec.get("warmup", 0.0),
+                    warmup=spec.get("warmup", 0.0), bath_mixing=spec.get("bath_mixing", 1.0),
                     t_max=peaks["t_max"], spacing=peaks["spacing"], lags=[0.0, *peaks["lags"]],
                     n_bins=n_bins, seed=seed, **extra)  # fmt: skip
 log.info("%s, realisation %d: %d collisions, %.3g collisions/s, %.1f s, energy drift %.2g",

@@ -73,6 +73,9 @@ class Ring(NamedTuple):
     n_modes: int
     #: 1/τ of the bath damping (ch. 3.5.2); 0 for none.
     damping_rate: float
+    #: Weight w of the pair's mean bath temperature in each rod's new one: 1 is eq. (3.5),
+    #: which sets both to the mean; 0 keeps each rod's own (each gets half the energy).
+    bath_mixing: float = 1.0
 
 
 class Progress(NamedTuple):
@@ -178,8 +181,8 @@ def to_positions(ring: Ring, now: float, origin: float = 0.0) -> None:
 
 
 @numba.njit(cache=True, nogil=True, inline="always")
-def _collide(i, tc, state, masses, n_modes, damping_rate, rule, epsilon, table, exact, beta_hist,
-             hist_lo, hist_inv_width, gaps):  # fmt: skip
+def _collide(i, tc, state, masses, n_modes, damping_rate, bath_mixing, rule, epsilon, table,
+             exact, beta_hist, hist_lo, hist_inv_width, gaps):  # fmt: skip
     """Advance the pair (i, i+1) to time tc and apply one collision. Returns used_table.
 
     Even particles are the shorter rods (mass masses[0]), odd ones the longer. The
@@ -232,10 +235,16 @@ def _collide(i, tc, state, masses, n_modes, damping_rate, rule, epsilon, table, 
     velocity_cm = (m_i * state[i, V] + m_j * state[j, V]) / big_m
     state[i, V] = velocity_cm - eps * u * m_j / big_m
     state[j, V] = velocity_cm + eps * u * m_i / big_m
-    new_bath = (0.5 * (state[i, BATH] + state[j, BATH])
-                + (1.0 - eps * eps) * e_tr / (2.0 * n_modes))  # fmt: skip
-    state[i, BATH] = new_bath
-    state[j, BATH] = new_bath
+    # Each bath receives half the translational energy lost, (1 − ε²) E_tr / (2 N_mod)
+    share = (1.0 - eps * eps) * e_tr / (2.0 * n_modes)
+    if bath_mixing == 1.0:  # eq. (3.5): both baths at the pair's mean
+        new_bath = 0.5 * (state[i, BATH] + state[j, BATH]) + share
+        state[i, BATH] = new_bath
+        state[j, BATH] = new_bath
+    else:
+        pull = 0.5 * bath_mixing * (state[j, BATH] - state[i, BATH])
+        state[i, BATH] += pull + share
+        state[j, BATH] += share - pull
     return used
 
 
@@ -250,7 +259,7 @@ def _event_loop(ring, queue, rule, rules, progress, t_stop, gaps):
     order. Returns the status.
     """
     state, masses, length = ring.state, ring.masses, ring.length
-    n_modes, damping_rate = ring.n_modes, ring.damping_rate
+    n_modes, damping_rate, bath_mixing = ring.n_modes, ring.damping_rate, ring.bath_mixing
     epsilon, table, exact = rules
     times, tree, size = queue.times, queue.tree, queue.size
     clock, counters = progress.clock, progress.counters
@@ -265,8 +274,9 @@ def _event_loop(ring, queue, rule, rules, progress, t_stop, gaps):
             return RUNNING
         if counters[0] >= max_collisions:
             return COLLISION_LIMIT
-        used = _collide(pair, tc, state, masses, n_modes, damping_rate, rule, epsilon, table,
-                        exact, beta_hist, hist_lo, hist_inv_width, gaps)  # fmt: skip
+        used = _collide(pair, tc, state, masses, n_modes, damping_rate, bath_mixing, rule,
+                        epsilon, table, exact, beta_hist, hist_lo, hist_inv_width,
+                        gaps)  # fmt: skip
         if not used:
             counters[1] += 1
         clock[0] = tc
@@ -348,8 +358,8 @@ def _scan(ring, rule, rules, progress, t_stop):
                 best, best_t = i, t
         if best < 0 or best_t > t_stop:
             return RUNNING
-        _collide(best, best_t, state, masses, ring.n_modes, 0.0, rule, epsilon, table, exact,
-                 no_hist, 0.0, 0.0, False)  # fmt: skip
+        _collide(best, best_t, state, masses, ring.n_modes, 0.0, ring.bath_mixing, rule, epsilon,
+                 table, exact, no_hist, 0.0, 0.0, False)  # fmt: skip
         clock[0] = best_t
         counters[0] += 1
     return COLLISION_LIMIT

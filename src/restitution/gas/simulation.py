@@ -147,7 +147,7 @@ def _check_positive_int(name, value, minimum=1):
 
 def prepare_run(n_particles, *, rule, seed, gamma="4/5", n_modes=DEFAULT_N_MODES, epsilon=None,
                 pbeta=None, damping_time=None, initial="cold", max_collisions=10**12,
-                exact_resolution=BASE_RESOLUTION):  # fmt: skip
+                exact_resolution=BASE_RESOLUTION, bath_mixing=1.0):  # fmt: skip
     """Validate a run's parameters and build its :class:`GasRun` (arguments as in :func:`simulate`).
 
     The random streams are set here: the initial state is drawn from
@@ -162,6 +162,9 @@ def prepare_run(n_particles, *, rule, seed, gamma="4/5", n_modes=DEFAULT_N_MODES
     n_modes = _check_positive_int("n_modes", n_modes)
     if damping_time is not None and not damping_time > 0:
         raise ValueError(f"damping_time must be > 0 or None (got {damping_time!r})")
+    if not 0.0 <= bath_mixing <= 1.0:
+        raise ValueError(f"bath_mixing must lie in [0, 1] (got {bath_mixing!r}): the weight "
+                         "of the pair's mean bath temperature in each rod's new one")  # fmt: skip
     ratio = parse_gamma(gamma)
     if epsilon is None:
         epsilon = ratio.gamma
@@ -181,7 +184,7 @@ def prepare_run(n_particles, *, rule, seed, gamma="4/5", n_modes=DEFAULT_N_MODES
     state = np.ascontiguousarray(np.stack([x, np.zeros(n), v, bath], axis=1))
     masses = np.array([ratio.period_short, ratio.period_long])
     damping_rate = 0.0 if damping_time is None else 1.0 / damping_time
-    ring = Ring(state, masses, float(n), n_modes, damping_rate)
+    ring = Ring(state, masses, float(n), n_modes, damping_rate, float(bath_mixing))
     queue = tree_arrays(n)
     init_queue(ring, queue, 0.0)
     lo, hi, nb = _BETA_HIST
@@ -194,6 +197,7 @@ def prepare_run(n_particles, *, rule, seed, gamma="4/5", n_modes=DEFAULT_N_MODES
         "n_modes": n_modes,
         "epsilon": float(epsilon) if rule == "constant" else np.nan,
         "damping_time": np.nan if damping_time is None else float(damping_time),
+        "bath_mixing": float(bath_mixing),
         "initial": initial,
         "table_max_cdf_error": np.nan if table is None else table.max_cdf_error,
         "pbeta": "" if pbeta is None else repr(dict(pbeta)),
@@ -342,7 +346,7 @@ def _drive(run, schedule, log_every_s, frame=None):
 
 #: Settings of :func:`prepare_run` that the dataset records as attributes as they are.
 _RECORDED_SETTINGS = ("rule", "gamma", "n_particles", "n_modes", "epsilon", "damping_time",
-                      "initial", "state")  # fmt: skip
+                      "bath_mixing", "initial", "state")  # fmt: skip
 
 
 def _assemble(run, schedule, trace):
@@ -440,7 +444,7 @@ def simulate(n_particles, *, rule, t_max, seed, gamma="4/5", n_modes=DEFAULT_N_M
              epsilon=None, pbeta=None, damping_time=None, initial="cold", snapshot_times=(),
              n_log_times=100, n_linear_times=100, max_collisions=10**12,
              exact_resolution=BASE_RESOLUTION, density_modes=0, sample_interval=None,
-             log_every_s=10.0, state="positions"):  # fmt: skip
+             log_every_s=10.0, state="positions", bath_mixing=1.0):  # fmt: skip
     """Simulate N vibrating rods on a ring (thesis ch. 3).
 
     Parameters
@@ -495,6 +499,11 @@ def simulate(n_particles, *, rule, t_max, seed, gamma="4/5", n_modes=DEFAULT_N_M
         ~1e-16 x, so a cluster's gaps below that round to zero; gaps are rounded relative
         to themselves. Use "gaps" where clusters contract (a collapse, damped rods);
         the observables are the same (positions from the gaps and the centre of mass).
+    bath_mixing : float
+        w in [0, 1]: after a collision each rod's bath temperature is
+        (1 − w) T_B,own + w T̄_B + (1 − ε²) E_tr / (2 N_mod). w = 1 (default) is the
+        thesis' eq. (3.5), both baths at the pair's mean; w = 0 keeps each rod's own
+        bath, each receiving half the energy. The total energy is conserved for every w.
 
     Returns
     -------
@@ -516,7 +525,8 @@ def simulate(n_particles, *, rule, t_max, seed, gamma="4/5", n_modes=DEFAULT_N_M
                          sample_interval)  # fmt: skip
     run = prepare_run(n_particles, rule=rule, seed=seed, gamma=gamma, n_modes=n_modes,
                       epsilon=epsilon, pbeta=pbeta, damping_time=damping_time, initial=initial,
-                      max_collisions=max_collisions, exact_resolution=exact_resolution)  # fmt: skip
+                      max_collisions=max_collisions, exact_resolution=exact_resolution,
+                      bath_mixing=bath_mixing)  # fmt: skip
     frame = None
     if state == "gaps":
         x, v = run.ring.state[:, 0], run.ring.state[:, 2]
