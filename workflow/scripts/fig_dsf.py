@@ -6,9 +6,11 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from matplotlib.colors import LogNorm  # noqa: E402
+from matplotlib.ticker import NullFormatter  # noqa: E402
 
-from restitution.gas.brillouin import sound_mode_model  # noqa: E402
+from restitution.gas.brillouin import adiabatic_sound_speed, sound_mode_model  # noqa: E402
 from restitution.io import finish_axes, read_dataset, save_figure  # noqa: E402
+from restitution.rods.ratios import parse_gamma  # noqa: E402
 
 # The rule passes each figure the one file it draws (dsf.smk: DSF_FIGURE_INPUT).
 FIGURE = snakemake.wildcards.figure  # noqa: F821
@@ -19,15 +21,41 @@ snd = read_dataset(INPUT["sound"]) if "sound" in INPUT else None
 S = snd.attrs if snd is not None else {}
 
 
+def _sound_speed(temperature):
+    """The vibrating gas' adiabatic c_s (gas.brillouin) at the run's temperature."""
+    gas = snakemake.config["gas"]  # noqa: F821
+    return adiabatic_sound_speed(temperature, gas["n_modes"], parse_gamma(gas["gamma"]).gamma)[0]
+
+
 def fig_3_10(fig):
-    ax = fig.subplots()
     ds = vibrating
-    lin = ds.time.values
-    mesh = ax.pcolormesh(ds.x, lin, ds.density, cmap="gray_r", shading="auto")
-    fig.colorbar(mesh, ax=ax, label="coarse-grained density")
-    finish_axes(
-        ax, "x", "t", "Fig. 3.10: equilibrium gas of vibrating rods (sound stripes)", legend=False
-    )
+    ax1, ax2 = fig.subplots(1, 2)
+    mesh = ax1.pcolormesh(ds.x, ds.time, ds.density, cmap="gray_r", shading="auto")
+    fig.colorbar(mesh, ax=ax1, label="coarse-grained density")
+    finish_axes(ax1, "x", "t", f"(a) the whole run ({ds.sizes['time']} snapshots)", legend=False)
+    # The snapshots are too far apart for a sound stripe (it moves c_s Δt between two);
+    # the density modes, sampled every sample_interval, draw the long-wave density
+    # δρ(x, t) = (2/L) Re Σ_k ρ_k(t) e^{−ikx} over a window a sound front crosses in full.
+    length = float(ds.attrs["n_particles"])
+    temperature = 2 * float(ds.kinetic_energy.mean()) / length
+    c_s = _sound_speed(temperature)
+    t = ds.time_sample.values
+    window = t <= t[0] + min(t[-1] - t[0], length / c_s)
+    x = np.linspace(0.0, length, 4 * ds.sizes["k"], endpoint=False)
+    phase = np.exp(-1j * np.outer(ds.k.values, x))
+    delta = 2.0 / length * np.real(ds.density_modes.values[window] @ phase)
+    limit = np.percentile(np.abs(delta), 99)
+    mesh = ax2.pcolormesh(x, t[window], delta, cmap="RdBu_r", vmin=-limit, vmax=limit,
+                          shading="auto", rasterized=True)  # fmt: skip
+    fig.colorbar(mesh, ax=ax2, label=r"$\delta\rho$ from the density modes")
+    x0 = 0.5 * length
+    for sign in (1, -1):
+        ax2.plot([x0, x0 + sign * c_s * (t[window][-1] - t[0])], [t[0], t[window][-1]], "k--",
+                 lw=0.8)  # fmt: skip
+    ax2.set_xlim(0, length)
+    finish_axes(ax2, "x", "t", f"(b) first {t[window][-1] - t[0]:.4g} of it, {ds.sizes['k']} "
+                f"modes (dashed: ±c_s = ±{c_s:.3f})", legend=False)  # fmt: skip
+    fig.suptitle("Fig. 3.10: equilibrium gas of vibrating rods (sound stripes)", fontsize=11)
 
 
 def fig_3_11(fig):
@@ -36,11 +64,19 @@ def fig_3_11(fig):
     positive = s.where(s > 0)
     vmax = float(positive.max())
     norm = LogNorm(vmin=vmax * 1e-4, vmax=vmax)
+    # Both spectra lie at |ω| ≲ c_s k_max: zoom there, and mark the Brillouin lines ±c_s k.
+    c_s = _sound_speed(float(sp.attrs["vibrating_temperature"]))
+    k_max = float(sp.k.max())
+    zoom = np.abs(sp.omega) <= 2 * c_s * k_max
     for ax, system, tag in zip(axes, ("elastic", "vibrating"), ("(a)", "(b)"), strict=True):
-        mesh = ax.pcolormesh(sp.omega, sp.k, positive.sel(system=system), norm=norm,
-                             cmap="viridis", shading="auto")  # fmt: skip
+        shown = positive.sel(system=system).isel(omega=zoom.values).transpose("k", "omega")
+        mesh = ax.pcolormesh(sp.omega[zoom], sp.k, shown, norm=norm, cmap="viridis",
+                             shading="auto")  # fmt: skip
+        for sign in (1, -1):
+            ax.plot(sign * c_s * sp.k, sp.k, "w--", lw=0.7)
         ax.set_xlabel(r"$\omega$")
-        ax.set_title(f"Fig. 3.11{tag}: {system}", fontsize=10)
+        ax.set_title(f"Fig. 3.11{tag}: {system} (dashed: $\\omega = \\pm c_s k$, "
+                     f"$c_s$ = {c_s:.3f})", fontsize=10)  # fmt: skip
     axes[0].set_ylabel("k")
     fig.colorbar(mesh, ax=axes, label=r"$S(k,\omega)$ (same scale)")
 
@@ -120,6 +156,9 @@ def dsf_convergence(fig):
     top = ax1.secondary_xaxis("top", functions=(lambda c: c / cost[0] * float(
         snd.run_length[0]), lambda t: t / float(snd.run_length[0]) * cost[0]))  # fmt: skip
     top.set_xlabel("run length t")
+    # Log axes spanning less than a decade label their minor ticks too, and they collide.
+    for axis in (ax1.xaxis, top.xaxis):
+        axis.set_minor_formatter(NullFormatter())
     ax1.set_xlabel("cost (s, one core)")
     ax1.legend(fontsize=7, frameon=False)
     ax2.errorbar(snd.run_length, snd.speed_by_length, yerr=snd.speed_err_by_length, fmt="o-",
@@ -143,7 +182,7 @@ def dsf_static(fig):
     finish_axes(ax, "k", "S(k)", "static structure factor")
 
 
-fig = plt.figure(figsize=(11 if FIGURE in ("fig_3_11", "dsf_convergence") else 7, 4.5),
+fig = plt.figure(figsize=(11 if FIGURE in ("fig_3_10", "fig_3_11", "dsf_convergence") else 7, 4.5),
                  layout="constrained")  # fmt: skip
 globals()[FIGURE](fig)
 save_figure(fig, snakemake.output[0])  # noqa: F821
