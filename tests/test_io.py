@@ -292,6 +292,21 @@ def test_save_figure_accepts_stem_and_is_reproducible(tmp_path):
         assert a.read_bytes() == b.read_bytes()
 
 
+def test_blank_axes_finds_the_empty_panel_and_only_it(tmp_path):
+    fig, (full, empty, nan, image) = plt.subplots(1, 4, figsize=(10, 3), layout="constrained")
+    full.plot([0, 1], [0, 1], label="line")
+    full.set_title("a title and ticks sit outside the panel")
+    empty.set_xlabel("only labels")
+    nan.plot([0, 1], [np.nan, np.nan])  # data that draw nothing
+    image.imshow(np.arange(16.0).reshape(4, 4))
+    rio.save_figure(fig, tmp_path / "fig.png")
+    assert rio.blank_axes(tmp_path / "fig.png") == ["1:", "2:"]
+    # a PNG that save_figure did not write carries no record of its axes
+    plt.imsave(tmp_path / "other.png", np.zeros((4, 4)))
+    with pytest.raises(ValueError, match="not written by save_figure"):
+        rio.blank_axes(tmp_path / "other.png")
+
+
 def test_save_figure_failure_leaves_no_temp_file(tmp_path, monkeypatch):
     fig, _ = plt.subplots()
 

@@ -13,7 +13,7 @@ from pathlib import Path
 
 import pytest
 
-from restitution.io import read_dataset
+from restitution.io import blank_axes, read_dataset
 
 pytestmark = pytest.mark.workflow
 
@@ -111,6 +111,18 @@ def test_figures_come_as_png_and_pdf(smoke_run):
     pngs = {p.with_suffix("") for p in results.rglob("*.png")}
     pdfs = {p.with_suffix("") for p in results.rglob("*.pdf")}
     assert pngs == pdfs, f"figures lacking a twin: {sorted(map(str, pngs ^ pdfs))}"
+
+
+def test_no_figure_has_an_empty_panel(smoke_run):
+    """Every panel of every smoke figure shows something (restitution.io.blank_axes: the
+    grey levels inside its frame vary), so a figure whose data came out all NaN, or
+    outside its limits, fails here rather than in a reader's eyes."""
+    workdir, completed = smoke_run
+    assert completed.returncode == 0, output_of(completed)
+    pngs = sorted((workdir / "results").rglob("figures/*.png"))
+    assert len(pngs) >= 20, [p.name for p in pngs]
+    blank = {p.name: found for p in pngs if (found := blank_axes(p))}
+    assert blank == {}
 
 
 def test_no_temporary_files_left(smoke_run):

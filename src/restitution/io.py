@@ -34,6 +34,7 @@ import xarray as xr
 from restitution import __version__
 
 __all__ = [
+    "blank_axes",
     "check_metadata",
     "finish_axes",
     "git_revision",
@@ -463,6 +464,10 @@ def finish_axes(ax: Any, xlabel: str, ylabel: str, title: str, *, legend: bool =
         ax.legend(fontsize=8, frameon=False)
 
 
+#: PNG text key under which :func:`save_figure` records the axes' positions.
+AXES_KEY = "restitution-axes"
+
+
 def save_figure(fig: Any, path: str | os.PathLike[str]) -> list[Path]:
     """Save a figure as PNG (150 dpi) and PDF, atomically, and close it.
 
@@ -483,9 +488,15 @@ def save_figure(fig: Any, path: str | os.PathLike[str]) -> list[Path]:
     Notes
     -----
     The PDF is written without a creation date, so the same figure gives the
-    same file on every run.
+    same file on every run. The PNG records where its axes are (text key
+    ``AXES_KEY``: a JSON list of ``[label, x0, y0, x1, y1]`` in figure fractions
+    from the bottom left), which :func:`blank_axes` reads.
     """
     import matplotlib.pyplot as plt
+
+    fig.canvas.draw()  # the layout engine places the axes at the first draw
+    boxes = [[ax.get_label(), *np.round(ax.get_position().extents, 5).tolist()]
+             for ax in fig.axes if ax.get_visible()]  # fmt: skip
 
     path = Path(path)
     stem = path.with_suffix("") if path.suffix.lower() in {".png", ".pdf"} else path
@@ -493,7 +504,10 @@ def save_figure(fig: Any, path: str | os.PathLike[str]) -> list[Path]:
     stem.parent.mkdir(parents=True, exist_ok=True)
     try:
         for target, options in (
-            (targets[0], {"format": "png", "dpi": 150}),
+            (
+                targets[0],
+                {"format": "png", "dpi": 150, "metadata": {AXES_KEY: json.dumps(boxes)}},
+            ),  # fmt: skip
             (targets[1], {"format": "pdf", "metadata": {"CreationDate": None}}),
         ):
             tmp = _temporary_sibling(target)
@@ -509,3 +523,40 @@ def save_figure(fig: Any, path: str | os.PathLike[str]) -> list[Path]:
         plt.close(fig)
     _fsync_directory(stem.parent)
     return targets
+
+
+def blank_axes(png: str | os.PathLike[str], *, min_std: float = 1.0) -> list[str]:
+    """The axes of a :func:`save_figure` PNG with nothing drawn inside them.
+
+    Inside each recorded axes (its frame, ticks and labels shaved off by 3 % of its
+    size on every side), the grey levels (0–255) must vary: a standard deviation
+    below ``min_std`` means an empty panel, e.g. one whose data were all NaN or lay
+    outside the limits.
+
+    Returns
+    -------
+    list of str
+        ``"<index>:<label>"`` of each blank axes; empty if every panel shows something.
+
+    Raises
+    ------
+    ValueError
+        If the PNG carries no axes record (it was not written by :func:`save_figure`).
+    """
+    from PIL import Image
+
+    with Image.open(png) as image:
+        if AXES_KEY not in image.text:
+            raise ValueError(f"{png} has no {AXES_KEY!r} record: not written by save_figure")
+        boxes = json.loads(image.text[AXES_KEY])
+        grey = np.asarray(image.convert("L"), dtype=float)
+    height, width = grey.shape
+    blank = []
+    for i, (label, x0, y0, x1, y1) in enumerate(boxes):
+        dx, dy = 0.03 * (x1 - x0), 0.03 * (y1 - y0)
+        cols = slice(int((x0 + dx) * width), int(np.ceil((x1 - dx) * width)))
+        rows = slice(int((1 - y1 + dy) * height), int(np.ceil((1 - y0 - dy) * height)))
+        inside = grey[rows, cols]
+        if inside.size == 0 or inside.std() < min_std:
+            blank.append(f"{i}:{label}")
+    return blank

@@ -6,6 +6,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
+from matplotlib.ticker import MaxNLocator  # noqa: E402
 
 from restitution.io import finish_axes, read_dataset, save_figure  # noqa: E402
 from restitution.spheres import hertz  # noqa: E402
@@ -128,8 +129,12 @@ def fig_5_9(fig):
 
 
 def fig_5_11(fig):
-    axes = fig.subplots(2, 2).ravel()
-    for ax, ds in zip(axes, POINTS[-4:], strict=False):
+    shown = POINTS[-4:]  # the thesis' four panels, or as many points as the sweep has
+    axes = np.atleast_1d(fig.subplots(-(-len(shown) // 2), min(2, len(shown)))).ravel()
+    for ax in axes[len(shown) :]:
+        ax.remove()  # an odd number of points leaves one cell of the grid unused
+    for ax, ds in zip(axes, shown, strict=False):
+        ax.xaxis.set_major_locator(MaxNLocator(5))  # the overlaps' digits collide otherwise
         k = approach(ds)
         kin, pot = gains(ds)
         ax.plot(ds.overlap.values[k], kin[k], "C3-", lw=0.8, label="kinetic")
