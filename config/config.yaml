@@ -158,7 +158,7 @@ sound_peaks:
   # gas.n_modes modes, p_beta fitted for their gamma) at mass ratios 3 (gamma 1/3), 2
   # (1/2) and 1.25 (the thesis' 4/5), their modes normalised by the susceptibility each run
   # measures (their stationary state is not Gibbs) after a warm-up from the Gibbs start.
-  # One job per realisation: at these sizes 4-5e8 collisions, 1.5-2.5 min on one core.
+  # One job per realisation: at these sizes 4-5e8 collisions, 2.5-4 min on one core.
   systems:
     hard_point: {rule: constant, gamma: "1/3", epsilon: 1.0}
     rods_1_3: {rule: approximate, gamma: "1/3", susceptibility: measured, warmup: 2000.0}
@@ -169,5 +169,8 @@ sound_peaks:
   spacing: 250.0         # between observations; lags are multiples of it
   lags: [250.0, 500.0, 1000.0, 2000.0, 4000.0, 8000.0]
   bin_width: 4.0         # of the fields, units L/N
-  realisations: 8
+  # Four per system (16 runs, about 45 min of one core): fewer make the errors, which are
+  # the realisations' scatter, erratic. The study in docs/sound-peaks.md has eight
+  # (config/sound_peaks_study.yaml; same seeds, so its first four runs are these).
+  realisations: 4
   window: 5.0            # the peak's window, in KPZ widths sqrt(0.510523) (lambda_s tau)^(2/3)

@@ -16,3 +16,4 @@ sound_peaks:   # merged into config/config.yaml's (its systems stay, and are not
     rods_1_2_own: {rule: approximate, gamma: "1/2", bath_mixing: 0.0, susceptibility: measured,
                    warmup: 2000.0}
   compare: [rods_1_2_m2, rods_1_2, rods_1_2_m100, rods_1_2_own]
+  realisations: 8
