@@ -12,6 +12,8 @@ rule dsf_run:
         f"{RESULTS}/dsf/{{name}}.nc",
     log:
         f"{RESULTS}/logs/dsf_{{name}}.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/jobs/dsf_{{name}}.tsv",
     wildcard_constraints:
         name="|".join(DSF_RUNS),
     threads: 1
@@ -31,6 +33,8 @@ rule dsf_spectra:
         f"{RESULTS}/dsf/spectra.nc",
     log:
         f"{RESULTS}/logs/dsf_spectra.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/jobs/dsf_spectra.tsv",
     threads: 1
     script:
         "../scripts/dsf_spectra.py"
@@ -44,6 +48,8 @@ rule dsf_sound:
         f"{RESULTS}/dsf/sound.nc",
     log:
         f"{RESULTS}/logs/dsf_sound.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/jobs/dsf_sound.tsv",
     threads: 1
     resources:
         mem_mb=4000,
@@ -77,6 +83,8 @@ rule dsf_figure:
         f"{RESULTS}/figures/{{figure}}.pdf",
     log:
         f"{RESULTS}/logs/{{figure}}.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/jobs/{{figure}}.tsv",
     wildcard_constraints:
         figure="|".join(DSF_FIGURES),
     threads: 1

@@ -9,6 +9,8 @@ rule gas_run:
         f"{RESULTS}/gas/{{name}}.nc",
     log:
         f"{RESULTS}/logs/gas_{{name}}.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/jobs/gas_{{name}}.tsv",
     params:
         spec=lambda wc: gas_run_spec(wc.name),
     wildcard_constraints:
@@ -32,6 +34,8 @@ rule gas_ensemble_member:
         f"{RESULTS}/gas/ensemble/{{rule}}_{{seed}}.nc",
     log:
         f"{RESULTS}/logs/gas_ensemble_{{rule}}_{{seed}}.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/jobs/gas_ensemble_{{rule}}_{{seed}}.tsv",
     params:
         spec=lambda wc: gas_ensemble_spec(wc.rule, wc.seed),
     wildcard_constraints:
@@ -53,6 +57,8 @@ rule gas_ensemble_summary:
         f"{RESULTS}/gas/ensemble_summary.nc",
     log:
         f"{RESULTS}/logs/gas_ensemble_summary.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/jobs/gas_ensemble_summary.tsv",
     threads: 1
     script:
         "../scripts/gas_ensemble_summary.py"
@@ -71,6 +77,8 @@ rule gas_figure:
         f"{RESULTS}/figures/{{figure}}.pdf",
     log:
         f"{RESULTS}/logs/{{figure}}.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/jobs/{{figure}}.tsv",
     wildcard_constraints:
         figure="|".join(GAS_FIGURES),
     threads: 1
@@ -91,6 +99,8 @@ rule gas_bench_event_loop:
         f"{RESULTS}/benchmarks/event_loop.nc",
     log:
         f"{RESULTS}/logs/gas_bench_event_loop.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/jobs/gas_bench_event_loop.tsv",
     threads: 1  # single-core throughput
     resources:
         mem_mb=1000,
@@ -111,6 +121,8 @@ rule fig_bench_event_loop:
         f"{RESULTS}/figures/bench_event_loop.pdf",
     log:
         f"{RESULTS}/logs/fig_bench_event_loop.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/jobs/fig_bench_event_loop.tsv",
     threads: 1
     script:
         "../scripts/fig_bench_event_loop.py"

@@ -14,6 +14,8 @@ rule pbeta_mc:
         f"{RESULTS}/pbeta/mc_{{p}}-{{s}}.nc",
     log:
         f"{RESULTS}/logs/pbeta_mc_{{p}}-{{s}}.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/jobs/pbeta_mc_{{p}}-{{s}}.tsv",
     params:
         gamma=lambda wc: gamma_from_tag(wc.p, wc.s),
     # One thread per gamma: the gammas run side by side, and no job waits for two
@@ -34,6 +36,8 @@ rule pbeta_trajectory:
         f"{RESULTS}/pbeta/trajectory.nc",
     log:
         f"{RESULTS}/logs/pbeta_trajectory.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/jobs/pbeta_trajectory.tsv",
     threads: 1
     resources:
         mem_mb=500,
@@ -48,6 +52,8 @@ rule pbeta_bench_exact:
         f"{RESULTS}/benchmarks/exact.nc",
     log:
         f"{RESULTS}/logs/pbeta_bench_exact.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/jobs/pbeta_bench_exact.tsv",
     threads: 1  # measures single-core throughput
     resources:
         mem_mb=2000,
@@ -62,6 +68,8 @@ rule pbeta_bench_small_beta:
         f"{RESULTS}/benchmarks/exact_small_beta.nc",
     log:
         f"{RESULTS}/logs/pbeta_bench_small_beta.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/jobs/pbeta_bench_small_beta.tsv",
     threads: 1  # measures single-core throughput
     resources:
         mem_mb=2000,
@@ -78,6 +86,8 @@ rule fig_2_1:
         figure_pair("fig_2_1")[1],
     log:
         f"{RESULTS}/logs/fig_2_1.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/jobs/fig_2_1.tsv",
     threads: 1
     script:
         "../scripts/fig_2_1.py"
@@ -95,6 +105,8 @@ rule fig_2_2a:
         f"{RESULTS}/figures/fig_2_2a_{{p}}-{{s}}.pdf",
     log:
         f"{RESULTS}/logs/fig_2_2a_{{p}}-{{s}}.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/jobs/fig_2_2a_{{p}}-{{s}}.tsv",
     threads: 1
     script:
         "../scripts/fig_2_2a.py"
@@ -113,6 +125,8 @@ rule fig_bench_exact:
         figure_pair("bench_exact")[1],
     log:
         f"{RESULTS}/logs/fig_bench_exact.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/jobs/fig_bench_exact.tsv",
     threads: 1
     script:
         "../scripts/fig_bench_exact.py"
@@ -137,6 +151,8 @@ rule pbeta_fit:
         f"{RESULTS}/pbeta/fit_{{p}}-{{s}}.nc",
     log:
         f"{RESULTS}/logs/pbeta_fit_{{p}}-{{s}}.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/jobs/pbeta_fit_{{p}}-{{s}}.tsv",
     threads: 1
     priority: 10
     resources:
@@ -154,6 +170,8 @@ rule pbeta_stability:
         f"{RESULTS}/pbeta/stability_{{p}}-{{s}}.nc",
     log:
         f"{RESULTS}/logs/pbeta_stability_{{p}}-{{s}}.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/jobs/pbeta_stability_{{p}}-{{s}}.tsv",
     threads: 1
     resources:
         mem_mb=1000,
@@ -175,6 +193,8 @@ rule fig_2_2b:
         f"{RESULTS}/figures/fig_2_2b_{{p}}-{{s}}.pdf",
     log:
         f"{RESULTS}/logs/fig_2_2b_{{p}}-{{s}}.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/jobs/fig_2_2b_{{p}}-{{s}}.tsv",
     threads: 1
     script:
         "../scripts/fig_2_2b.py"
@@ -193,6 +213,8 @@ rule fig_pbeta_fit:
         f"{RESULTS}/figures/pbeta_fit_{{p}}-{{s}}.pdf",
     log:
         f"{RESULTS}/logs/fig_pbeta_fit_{{p}}-{{s}}.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/jobs/fig_pbeta_fit_{{p}}-{{s}}.tsv",
     threads: 1
     script:
         "../scripts/fig_pbeta_fit.py"
@@ -210,6 +232,8 @@ rule fig_pbeta_stability:
         f"{RESULTS}/figures/pbeta_stability_{{p}}-{{s}}.pdf",
     log:
         f"{RESULTS}/logs/fig_pbeta_stability_{{p}}-{{s}}.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/jobs/fig_pbeta_stability_{{p}}-{{s}}.tsv",
     threads: 1
     script:
         "../scripts/fig_pbeta_stability.py"
@@ -239,6 +263,8 @@ rule pbeta_bench_samplers:
         f"{RESULTS}/benchmarks/samplers_{{p}}-{{s}}.nc",
     log:
         f"{RESULTS}/logs/pbeta_bench_samplers_{{p}}-{{s}}.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/jobs/pbeta_bench_samplers_{{p}}-{{s}}.tsv",
     threads: 1  # measures single-core throughput
     resources:
         mem_mb=1500,
@@ -259,6 +285,8 @@ rule fig_bench_samplers:
         f"{RESULTS}/figures/bench_samplers_{{p}}-{{s}}.pdf",
     log:
         f"{RESULTS}/logs/fig_bench_samplers_{{p}}-{{s}}.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/jobs/fig_bench_samplers_{{p}}-{{s}}.tsv",
     threads: 1
     script:
         "../scripts/fig_bench_samplers.py"

@@ -9,6 +9,8 @@ rule rod_modes_quiet:
         f"{RESULTS}/rod_modes/quiet_{{p}}-{{s}}.nc",
     log:
         f"{RESULTS}/logs/rod_modes_quiet_{{p}}-{{s}}.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/jobs/rod_modes_quiet_{{p}}-{{s}}.tsv",
     params:
         gamma=lambda wc: gamma_from_tag(wc.p, wc.s),
     threads: 1
@@ -25,6 +27,8 @@ rule rod_modes_sample:
         f"{RESULTS}/rod_modes/samples/{{p}}-{{s}}_beta{{beta}}_n{{n}}.nc",
     log:
         f"{RESULTS}/logs/rod_modes_sample_{{p}}-{{s}}_beta{{beta}}_n{{n}}.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/jobs/rod_modes_sample_{{p}}-{{s}}_beta{{beta}}_n{{n}}.tsv",
     params:
         gamma=lambda wc: gamma_from_tag(wc.p, wc.s),
         samples=lambda wc: rod_modes_samples(wc.n),
@@ -45,6 +49,8 @@ rule rod_modes_exact:
         f"{RESULTS}/rod_modes/exact_{{p}}-{{s}}_beta{{beta}}.nc",
     log:
         f"{RESULTS}/logs/rod_modes_exact_{{p}}-{{s}}_beta{{beta}}.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/jobs/rod_modes_exact_{{p}}-{{s}}_beta{{beta}}.tsv",
     params:
         gamma=lambda wc: gamma_from_tag(wc.p, wc.s),
     wildcard_constraints:
@@ -66,6 +72,8 @@ rule rod_modes_conjecture:
         f"{RESULTS}/rod_modes/conjecture.nc",
     log:
         f"{RESULTS}/logs/rod_modes_conjecture.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/jobs/rod_modes_conjecture.tsv",
     threads: 1
     resources:
         mem_mb=1000,
@@ -80,6 +88,8 @@ rule rod_modes_bench:
         f"{RESULTS}/benchmarks/rod_modes.nc",
     log:
         f"{RESULTS}/logs/rod_modes_bench.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/jobs/rod_modes_bench.tsv",
     threads: 1  # single-core throughput
     resources:
         mem_mb=1000,
@@ -94,6 +104,8 @@ rule rod_modes_fixed_step:
         f"{RESULTS}/benchmarks/rod_modes_fixed_step.nc",
     log:
         f"{RESULTS}/logs/rod_modes_fixed_step.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/jobs/rod_modes_fixed_step.tsv",
     threads: 1  # single-core throughput
     resources:
         mem_mb=1000,
@@ -124,6 +136,8 @@ rule rod_modes_figure:
         f"{RESULTS}/figures/{{figure}}.pdf",
     log:
         f"{RESULTS}/logs/{{figure}}.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/jobs/{{figure}}.tsv",
     wildcard_constraints:
         figure="|".join(ROD_MODES_FIGURE_INPUT),
     threads: 1

@@ -15,6 +15,8 @@ rule sound_peaks_run:
         f"{RESULTS}/sound_peaks/{{system}}/r{{k}}.nc",
     log:
         f"{RESULTS}/logs/sound_peaks_run_{{system}}_r{{k}}.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/jobs/sound_peaks_run_{{system}}_r{{k}}.tsv",
     wildcard_constraints:
         system="|".join(SOUND_PEAK_SYSTEMS),
         k=r"\d+",
@@ -34,6 +36,8 @@ rule sound_peaks_collapse:
         f"{RESULTS}/sound_peaks/{{system}}.nc",
     log:
         f"{RESULTS}/logs/sound_peaks_collapse_{{system}}.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/jobs/sound_peaks_collapse_{{system}}.tsv",
     wildcard_constraints:
         system="|".join(SOUND_PEAK_SYSTEMS),
     threads: 1
@@ -57,6 +61,8 @@ rule sound_peaks_figure:
         f"{RESULTS}/figures/sound_peaks_{{system}}.pdf",
     log:
         f"{RESULTS}/logs/sound_peaks_figure_{{system}}.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/jobs/sound_peaks_figure_{{system}}.tsv",
     wildcard_constraints:
         system="|".join(SOUND_PEAK_SYSTEMS),
     threads: 1
@@ -78,6 +84,8 @@ rule sound_peaks_compare:
         f"{RESULTS}/figures/sound_peaks_compare.pdf",
     log:
         f"{RESULTS}/logs/sound_peaks_compare.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/jobs/sound_peaks_compare.tsv",
     threads: 1
     script:
         "../scripts/fig_sound_peaks_compare.py"

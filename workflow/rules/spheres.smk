@@ -8,6 +8,8 @@ rule spheres_modes:
         f"{RESULTS}/spheres/modes.nc",
     log:
         f"{RESULTS}/logs/spheres_modes.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/jobs/spheres_modes.tsv",
     threads: 1
     resources:
         mem_mb=500,
@@ -24,6 +26,8 @@ rule fig_5_1:
         figure_pair("fig_5_1")[1],
     log:
         f"{RESULTS}/logs/fig_5_1.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/jobs/fig_5_1.tsv",
     threads: 1
     script:
         "../scripts/fig_5_1.py"
@@ -45,6 +49,8 @@ rule spheres_collision:
         f"{RESULTS}/spheres/collision_{{scene}}.nc",
     log:
         f"{RESULTS}/logs/spheres_collision_{{scene}}.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/jobs/spheres_collision_{{scene}}.tsv",
     wildcard_constraints:
         scene="|".join(SPHERE_SCENES),
     params:
@@ -63,6 +69,8 @@ rule spheres_fixed_step:
         f"{RESULTS}/benchmarks/spheres_fixed_step.nc",
     log:
         f"{RESULTS}/logs/spheres_fixed_step.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/jobs/spheres_fixed_step.tsv",
     params:
         fixed_step=config["spheres"]["fixed_step"],  # a change reruns the rule
     threads: 1  # single-core timings
@@ -96,6 +104,8 @@ rule spheres_figure:
         f"{RESULTS}/figures/{{figure}}.pdf",
     log:
         f"{RESULTS}/logs/{{figure}}.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/jobs/{{figure}}.tsv",
     wildcard_constraints:
         figure="|".join(SPHERES_FIGURE_INPUT),
     params:
@@ -121,6 +131,8 @@ rule spheres_point:
         f"{RESULTS}/spheres/points/{{point}}.nc",
     log:
         f"{RESULTS}/logs/spheres_point_{{point}}.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/jobs/spheres_point_{{point}}.tsv",
     wildcard_constraints:
         point="|".join(re.escape(name) for name in SPHERE_POINTS),
     params:
@@ -140,6 +152,8 @@ rule spheres_first_order:
         f"{RESULTS}/spheres/first_order.nc",
     log:
         f"{RESULTS}/logs/spheres_first_order.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/jobs/spheres_first_order.tsv",
     params:
         first_order=config["spheres"]["first_order"],
         sigma=config["spheres"]["sigma"],
@@ -158,6 +172,8 @@ rule spheres_quasi_static:
         f"{RESULTS}/spheres/quasi_static.nc",
     log:
         f"{RESULTS}/logs/spheres_quasi_static.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/jobs/spheres_quasi_static.tsv",
     params:
         quasi_static=config["spheres"]["quasi_static"],
         sigma=config["spheres"]["sigma"],
@@ -180,6 +196,8 @@ rule spheres_summary:
         f"{RESULTS}/spheres/summary.nc",
     log:
         f"{RESULTS}/logs/spheres_summary.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/jobs/spheres_summary.tsv",
     params:
         points=[asdict(p) for p in SPHERE_POINTS.values()],
         sweeps=config["spheres"]["sweeps"],
@@ -208,6 +226,8 @@ rule spheres_sweep_figure:
         f"{RESULTS}/figures/{{figure}}.pdf",
     log:
         f"{RESULTS}/logs/{{figure}}.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/jobs/{{figure}}.tsv",
     wildcard_constraints:
         figure="|".join(SWEEP_FIGURES),
     params:
