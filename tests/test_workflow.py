@@ -1,60 +1,27 @@
 """End-to-end tests of the Snakemake workflow on the smoke configuration.
 
-Each run happens in a temporary working directory (``--directory``), so the
-repository's own ``results/`` and ``.snakemake/`` are never touched.
+The smoke run itself is the session fixture ``smoke_run`` of ``tests/conftest.py``, shared
+with the report, rerun and cluster tests. Each run happens in a temporary working
+directory (``--directory``), so the repository's own ``results/`` and ``.snakemake/`` are
+never touched.
 """
 
+import csv
 import json
-import shutil
 import subprocess
 import sys
 import textwrap
-from pathlib import Path
 
 import pytest
+import xarray as xr
 
 from restitution.io import blank_axes, read_dataset
 
+from conftest import REPO, SMOKE_CONFIG, output_of, smoke_workdir, snakemake
+
 pytestmark = pytest.mark.workflow
 
-REPO = Path(__file__).resolve().parents[1]
-SNAKEFILE = REPO / "workflow" / "Snakefile"
-SMOKE_CONFIG = REPO / ".test" / "config" / "config.yaml"
 PROVENANCE = ("restitution_version", "git_revision", "config", "seed")
-
-
-def snakemake(*args, workdir, snakefile=SNAKEFILE, timeout=3600):
-    """Run Snakemake in a subprocess with the repository's Snakefile."""
-    argv = [
-        sys.executable,
-        "-m",
-        "snakemake",
-        "-s",
-        str(snakefile),
-        "--directory",
-        str(workdir),
-        *args,
-    ]
-    return subprocess.run(argv, capture_output=True, text=True, timeout=timeout, check=False)
-
-
-def output_of(completed):
-    return f"--- stdout ---\n{completed.stdout}\n--- stderr ---\n{completed.stderr}"
-
-
-def smoke_workdir(path):
-    """A working directory laid out like .test/: config/config.yaml is the smoke config,
-    so that ``--directory`` alone selects it, as ``snakemake --directory .test`` does."""
-    (path / "config").mkdir(parents=True, exist_ok=True)
-    shutil.copy(SMOKE_CONFIG, path / "config" / "config.yaml")
-    return path
-
-
-@pytest.fixture(scope="module")
-def smoke_run(tmp_path_factory):
-    workdir = smoke_workdir(tmp_path_factory.mktemp("smoke"))
-    completed = snakemake("--cores", "2", "--quiet", workdir=workdir)
-    return workdir, completed
 
 
 def test_smoke_run_succeeds(smoke_run):
@@ -229,3 +196,46 @@ def test_default_profile_is_applied_without_a_flag(tmp_path):
                                check=False)  # fmt: skip
     assert completed.returncode == 0, output_of(completed)
     assert "workflow/profiles/default" in completed.stdout + completed.stderr, output_of(completed)
+
+
+def test_scorecard_is_produced_and_follows_its_inputs(smoke_run):
+    """results/smoke/scorecard.csv has a row per claim with every cell filled. Changing
+    one input value (the largest ε of the γ = 1 Monte-Carlo, exactly 1 by eq. 2.38) and
+    rerunning only the scorecard flips the verdict of the row that reads it, and of no
+    other; restoring the value flips it back."""
+    from restitution.scorecard import COLUMNS
+
+    workdir, completed = smoke_run
+    assert completed.returncode == 0, output_of(completed)
+    results = workdir / "results" / "smoke"
+
+    def verdicts():
+        with open(results / "scorecard.csv", newline="", encoding="utf-8") as handle:
+            rows = list(csv.DictReader(handle))
+        assert rows and tuple(rows[0]) == COLUMNS
+        empty = [(row["key"], column) for row in rows for column, value in row.items()
+                 if not (value or "").strip()]  # fmt: skip
+        assert empty == []
+        return {row["key"]: row["verdict"] for row in rows}
+
+    before = verdicts()
+    assert before["pbeta_gamma_one"] == "agree"
+    assert "Not in this run:" in (results / "scorecard.md").read_text(encoding="utf-8")
+
+    def rerun_scorecard():
+        rerun = snakemake("--cores", "1", "--forcerun", "scorecard",
+                          "results/smoke/scorecard.csv", workdir=workdir)  # fmt: skip
+        assert rerun.returncode == 0, output_of(rerun)
+
+    source = results / "pbeta" / "mc_1-1.nc"
+    original = xr.load_dataset(source)
+    changed = original.copy(deep=True)
+    changed["max_epsilon"][0] = 1.01
+    try:
+        changed.to_netcdf(source)
+        rerun_scorecard()
+        assert verdicts() == {**before, "pbeta_gamma_one": "disagree"}
+    finally:
+        original.to_netcdf(source)
+    rerun_scorecard()
+    assert verdicts() == before

@@ -42,6 +42,7 @@ __all__ = [
     "read_dataset",
     "save_figure",
     "write_dataset",
+    "write_text",
 ]
 
 #: Name of the trailing dimension that holds (real, imag) of complex variables.
@@ -428,6 +429,39 @@ def write_dataset(
     except BaseException:
         # BaseException: an interrupted job (KeyboardInterrupt, SIGTERM turned
         # into SystemExit) must not leave temporary files behind either.
+        _unlink_quietly(tmp)
+        raise
+    _fsync_directory(path.parent)
+    return path
+
+
+def write_text(text: str, path: str | os.PathLike[str]) -> Path:
+    """Write a text file (UTF-8) atomically, as :func:`write_dataset` writes netCDF.
+
+    Parameters
+    ----------
+    text : str
+        The whole content, e.g. a CSV or Markdown table.
+    path : str or path-like
+        Target file; parent directories are created.
+
+    Returns
+    -------
+    pathlib.Path
+        ``path``, which either keeps its previous content or holds all of ``text``:
+        the text goes to a hidden temporary sibling, is flushed to disk and renamed
+        onto ``path``.
+    """
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = _temporary_sibling(path)
+    try:
+        with open(tmp, "w", encoding="utf-8", newline="") as handle:
+            handle.write(text)
+            handle.flush()
+            os.fsync(handle.fileno())
+        os.replace(tmp, path)
+    except BaseException:
         _unlink_quietly(tmp)
         raise
     _fsync_directory(path.parent)

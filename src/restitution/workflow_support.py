@@ -9,7 +9,7 @@ from __future__ import annotations
 import logging
 import sys
 
-__all__ = ["setup_script"]
+__all__ = ["gas_run_by_role", "setup_script"]
 
 
 def setup_script(snakemake) -> logging.Logger:
@@ -35,3 +35,36 @@ def setup_script(snakemake) -> logging.Logger:
         root.addHandler(handler)
     logger = logging.getLogger(f"restitution.{snakemake.rule}")
     return logger
+
+
+#: (rule, damped, largest) of each role a gas run plays in the ch. 3 figures.
+_GAS_ROLES = {
+    "exact": ("exact", False, True),
+    "exact_small": ("exact", False, False),
+    "constant": ("constant", False, True),
+    "approximate": ("approximate", False, True),
+    "damped": ("approximate", True, True),
+}
+
+
+def gas_run_by_role(gas, role):
+    """The configured gas run (its name under ``gas.runs``) that plays ``role``, or None.
+
+    exact, exact_small: the exact-rule runs at ``gas.n_modes`` with most / fewest rods;
+    constant, approximate: likewise for those rules (undamped, most rods); damped: the
+    damped approximate run with most rods. The ch. 3 figures and the scorecard ask for
+    roles, so each waits only for its runs.
+
+    Parameters
+    ----------
+    gas : mapping
+        The ``gas`` section of the workflow configuration.
+    role : {"exact", "exact_small", "constant", "approximate", "damped"}
+    """
+    rule, damped, largest = _GAS_ROLES[role]
+    mine = [(run["n_particles"], name) for name, run in gas["runs"].items()
+            if run["rule"] == rule and run.get("n_modes", gas["n_modes"]) == gas["n_modes"]
+            and (run.get("damping_time") is not None) == damped]  # fmt: skip
+    if not mine:
+        return None
+    return sorted(mine)[-1 if largest else 0][1]

@@ -4,6 +4,7 @@ import os
 import re
 from dataclasses import asdict
 
+from restitution import workflow_support
 from restitution.rods.ratios import parse_gamma, parse_gamma_tag
 from restitution.spheres.sweep import grid as sphere_grid
 
@@ -119,23 +120,9 @@ def gas_inputs(spec):
 
 
 def gas_run_by_role(role):
-    """The configured run (by name) that plays ``role`` in the ch. 3 figures, or None.
-
-    exact, exact_small: the exact-rule runs at gas.n_modes with most / fewest rods;
-    constant, approximate: likewise for those rules (undamped, most rods); damped: the
-    damped approximate run. Figures ask for roles, so each waits only for its runs.
-    """
-    rule_name, damped, largest = {
-        "exact": ("exact", False, True), "exact_small": ("exact", False, False),
-        "constant": ("constant", False, True), "approximate": ("approximate", False, True),
-        "damped": ("approximate", True, True),
-    }[role]  # fmt: skip
-    mine = [(run["n_particles"], name) for name, run in GAS["runs"].items()
-            if run["rule"] == rule_name and run.get("n_modes", GAS["n_modes"]) == GAS["n_modes"]
-            and (run.get("damping_time") is not None) == damped]  # fmt: skip
-    if not mine:
-        return None
-    return sorted(mine)[-1 if largest else 0][1]
+    """The configured run (by name) that plays ``role`` in the ch. 3 figures, or None
+    (restitution.workflow_support.gas_run_by_role)."""
+    return workflow_support.gas_run_by_role(GAS, role)
 
 
 # Runs at another N_mod than gas.n_modes, with snapshots: the cluster scenes (Fig. 3.7,
@@ -284,6 +271,20 @@ def sound_peak_realisations(system):
     """The runs of one system of the sound-peak stage (rule sound_peaks_run)."""
     return [f"{RESULTS}/sound_peaks/{system}/r{k}.nc"
             for k in range(config["sound_peaks"]["realisations"])]  # fmt: skip
+
+
+def sound_peak_settings(wildcards):
+    """Every config value one sound-peak run reads, as its params: a change to any of them
+    (and to no other) reruns it."""
+    peaks = config["sound_peaks"]
+    spec = peaks["systems"][wildcards.system]
+    sizes = {key: peaks[key] for key in ("n_particles", "t_max", "spacing", "lags", "bin_width")}
+    settings = {"system": spec, "base_seed": config["base_seed"]} | sizes
+    if spec["rule"] != "constant":
+        settings["n_modes"] = spec.get("n_modes", config["gas"]["n_modes"])
+    if spec["rule"] == "approximate":
+        settings["pbeta_form"] = config["gas"]["pbeta_form"]
+    return settings
 
 
 def sound_peak_fit(wildcards):
