@@ -17,6 +17,8 @@ rule sound_peaks_run:
         f"{RESULTS}/logs/sound_peaks_run_{{system}}_r{{k}}.log",
     benchmark:
         f"{RESULTS}/benchmarks/jobs/sound_peaks_run_{{system}}_r{{k}}.tsv",
+    params:
+        settings=sound_peak_settings,  # a change to one of them reruns the run
     wildcard_constraints:
         system="|".join(SOUND_PEAK_SYSTEMS),
         k=r"\d+",
@@ -38,6 +40,8 @@ rule sound_peaks_collapse:
         f"{RESULTS}/logs/sound_peaks_collapse_{{system}}.log",
     benchmark:
         f"{RESULTS}/benchmarks/jobs/sound_peaks_collapse_{{system}}.tsv",
+    params:
+        window=SOUND_PEAKS["window"],
     wildcard_constraints:
         system="|".join(SOUND_PEAK_SYSTEMS),
     threads: 1
