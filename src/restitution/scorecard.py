@@ -65,6 +65,7 @@ __all__ = [
     "sources",
     "verdict",
     "write_csv",
+    "write_html",
     "write_markdown",
 ]
 
@@ -1035,6 +1036,52 @@ def markdown(table):
 def write_markdown(table, path):
     """Write :func:`markdown` of ``table`` to ``path``, atomically; returns ``path``."""
     return write_text(markdown(table), path)
+
+
+def html(table):
+    """The scorecard as a standalone HTML page (the Snakemake report shows it as it is).
+
+    Parameters
+    ----------
+    table : pandas.DataFrame
+        A :func:`scorecard` table.
+
+    Returns
+    -------
+    str
+        A page with the table (class ``scorecard``, one ``<tr>`` per claim, the verdict
+        also as the row's class) and the claims left out, as in :func:`markdown`.
+    """
+    import html as html_lib
+
+    def cell(value, column):
+        text = value if isinstance(value, str) else _cell(value, column)  # no Markdown escapes
+        return f"<td>{html_lib.escape(text)}</td>"
+
+    head = "".join(f"<th>{column}</th>" for column in COLUMNS)
+    rows = [f'<tr class="{row.verdict}">' + "".join(cell(getattr(row, c), c) for c in COLUMNS)
+            + "</tr>" for row in table.itertuples(index=False)]  # fmt: skip
+    notes = []
+    left_out = (("Not in this run", table.attrs.get("not_in_run", [])),
+                ("Not measurable in this run", table.attrs.get("not_measured", {})))  # fmt: skip
+    for label, keys in left_out:
+        if keys:
+            items = "".join(f"<li>{html_lib.escape(str(key))}</li>" for key in keys)
+            notes.append(f"<p>{label}:</p><ul>{items}</ul>")
+    run = html_lib.escape(str(table.attrs.get("run_name", "")))
+    style = ("table.scorecard{border-collapse:collapse;font:13px sans-serif}"
+             ".scorecard td,.scorecard th{border:1px solid #ccc;padding:2px 6px;"
+             "vertical-align:top}tr.disagree td{background:#fde2e2}"
+             "tr.erratum td{background:#fff3cd}tr.agree td{background:#e6f4ea}")  # fmt: skip
+    return (f"<!DOCTYPE html><html><head><meta charset=\"utf-8\"><title>Scorecard {run}"
+            f"</title><style>{style}</style></head><body><h1>Scorecard of the run {run}</h1>"
+            f'<table class="scorecard"><thead><tr>{head}</tr></thead><tbody>'
+            + "".join(rows) + "</tbody></table>" + "".join(notes) + "</body></html>\n")  # fmt: skip
+
+
+def write_html(table, path):
+    """Write :func:`html` of ``table`` to ``path``, atomically; returns ``path``."""
+    return write_text(html(table), path)
 
 
 def sources(config: Mapping[str, Any]):

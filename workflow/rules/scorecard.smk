@@ -12,16 +12,18 @@ SCORECARD_INPUTS = [f"{RESULTS}/{path}" for path in scorecard_sources(config)]
 
 
 rule scorecard:
-    """The thesis' claims against this run's numbers: CSV and Markdown."""
+    """The thesis' claims against this run's numbers: CSV, Markdown and HTML."""
     input:
         SCORECARD_INPUTS,
     output:
-        csv=report(
-            f"{RESULTS}/scorecard.csv",
+        csv=f"{RESULTS}/scorecard.csv",
+        markdown=f"{RESULTS}/scorecard.md",
+        # The report shows an HTML page as it is (a CSV only as a download).
+        html=report(
+            f"{RESULTS}/scorecard.html",
             caption="../report/scorecard.rst",
             category="Scorecard",
         ),
-        markdown=f"{RESULTS}/scorecard.md",
     log:
         f"{RESULTS}/logs/scorecard.log",
     benchmark:
@@ -37,4 +39,4 @@ rule scorecard:
         "../scripts/scorecard.py"
 
 
-register_targets([f"{RESULTS}/scorecard.csv", f"{RESULTS}/scorecard.md"])
+register_targets([f"{RESULTS}/scorecard.{ext}" for ext in ("csv", "md", "html")])

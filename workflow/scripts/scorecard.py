@@ -1,8 +1,8 @@
-"""Rule scorecard: the thesis' claims against this run's result files (CSV and Markdown)."""
+"""Rule scorecard: the thesis' claims against this run's result files (CSV, Markdown, HTML)."""
 
 from pathlib import Path
 
-from restitution.scorecard import scorecard, write_csv, write_markdown
+from restitution.scorecard import scorecard, write_csv, write_html, write_markdown
 from restitution.workflow_support import setup_script
 
 log = setup_script(snakemake)  # noqa: F821
@@ -16,3 +16,4 @@ for key, reason in table.attrs["not_measured"].items():
 log.info("not in this run: %s", ", ".join(table.attrs["not_in_run"]) or "none")
 write_csv(table, snakemake.output.csv)  # noqa: F821
 write_markdown(table, snakemake.output.markdown)  # noqa: F821
+write_html(table, snakemake.output.html)  # noqa: F821
