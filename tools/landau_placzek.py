@@ -15,7 +15,7 @@ sound-peak stage:
 
 Usage (from the repository root, after the stage has run)::
 
-    python tools/landau_placzek.py [--results results/thesis] [--system rods_4_5 ...]
+    python tools/landau_placzek.py [--results results/sound_peaks_study] [--system rods_4_5 ...]
 """
 
 import argparse
@@ -50,7 +50,7 @@ def measured(run):
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--results", default="results/thesis")
+    parser.add_argument("--results", default="results/sound_peaks_study")
     parser.add_argument("--system", nargs="+", default=["hard_point", "rods_1_2", "rods_4_5"])
     args = parser.parse_args()
     for system in args.system:
