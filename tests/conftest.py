@@ -29,6 +29,18 @@ def snakemake(*args, workdir, snakefile=SNAKEFILE, timeout=3600, env=None):
                           env=environment)  # fmt: skip
 
 
+#: Units of measured times and rates: they differ between any two runs of the same job.
+TIMING_UNITS = ("s", "1/s", "ns", "µs")
+
+
+def is_timing(name, variable=None):
+    """Whether a result (a data variable, or an attribute by name) is a measured time or
+    rate, or derived from one (a cost), rather than a number the computation determines."""
+    units = "" if variable is None else str(variable.attrs.get("units", ""))
+    words = ("wall", "time_s", "per_second", "cost", "seconds")
+    return units in TIMING_UNITS or any(word in name for word in words)
+
+
 def output_of(completed):
     return f"--- stdout ---\n{completed.stdout}\n--- stderr ---\n{completed.stderr}"
 
