@@ -22,6 +22,13 @@ pytestmark = pytest.mark.workflow
 CLUSTER = Path(__file__).resolve().parent / "cluster"
 
 
+def _assert_equal_to_rounding(actual, desired, where):
+    if np.issubdtype(np.asarray(actual).dtype, np.floating):
+        np.testing.assert_allclose(actual, desired, rtol=1e-12, atol=0, err_msg=where)
+    else:
+        np.testing.assert_array_equal(actual, desired, err_msg=where)
+
+
 @pytest.fixture(scope="module")
 def cluster_run(tmp_path_factory):
     workdir = smoke_workdir(tmp_path_factory.mktemp("cluster"))
@@ -31,7 +38,8 @@ def cluster_run(tmp_path_factory):
         "--executor", "cluster-generic",
         "--cluster-generic-submit-cmd", str(CLUSTER / "submit.sh"),
         "--cluster-generic-status-cmd", str(CLUSTER / "status.sh"),
-        "--jobs", "2", "--latency-wait", "10", "--quiet",
+        "--jobs", "2", "--latency-wait", "10", "--seconds-between-status-checks", "1",
+        "--quiet",
         workdir=workdir, env={"RESTITUTION_CLUSTER_SPOOL": str(spool)},
     )  # fmt: skip
     return workdir, spool, completed
@@ -65,10 +73,14 @@ def test_cluster_results_equal_the_local_run(cluster_run, smoke_run):
         for name in a.data_vars:
             if is_timing(name, a[name]):
                 continue
-            np.testing.assert_array_equal(a[name].values, b[name].values, err_msg=f"{path}:{name}")
+            # to rounding: a job's thread count may differ from the local run's, and with it
+            # the order of a parallel sum (1e-13 seen in rod_modes/quiet)
+            _assert_equal_to_rounding(a[name].values, b[name].values, f"{path}:{name}")
             compared += 1
         for key, value in a.attrs.items():
             if isinstance(value, (int, float)) and not is_timing(key):
                 other = b.attrs[key]
-                assert value == other or (math.isnan(value) and math.isnan(other)), (path, key)
+                assert math.isclose(value, other, rel_tol=1e-12) or (
+                    math.isnan(value) and math.isnan(other)
+                ), (path, key)
     assert compared > 100

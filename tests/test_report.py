@@ -4,7 +4,7 @@ The report is a single-page application: what a reader sees exists only after it
 JavaScript has run. So the checks drive a real browser (Debian's ``chromium`` with its
 ``chromedriver``, through Selenium): the page renders without console errors, the
 scorecard opens as a table and a figure opens as an image with its caption, and a
-screenshot of the start page is kept next to the report.
+screenshot of the start page is kept in the working directory (``report_screenshot.png``).
 
 Without Chromium the test is skipped, unless ``RESTITUTION_REQUIRE_BROWSER`` is set, as
 ``.ci/run`` sets it after installing Chromium.
@@ -103,7 +103,8 @@ def test_start_page_renders_without_console_errors(report, browser):
     for category in ("Ch. 2", "Ch. 3.5", "Scorecard", "Sound peaks (KPZ)"):
         _label(browser, category)
     assert _console_errors(browser) == []
-    shot = html.with_name("report.png")
+    # next to the run's results, not among them (figures there come as PNG and PDF)
+    shot = html.parents[2] / "report_screenshot.png"
     assert browser.save_screenshot(str(shot))
     grey = np.asarray(Image.open(shot).convert("L"), dtype=float)
     assert grey.std() > 10, "the screenshot of the start page is blank"
