@@ -1,13 +1,22 @@
-"""The smoke workflow through Snakemake's generic cluster executor, every job its own job.
+"""The smoke workflow through Snakemake's generic cluster executor, killed midway and rerun.
 
 ``tests/cluster/submit.sh`` stands in for a cluster's ``sbatch``: it runs each job script
 that Snakemake writes as a separate background process and reports its id;
-``tests/cluster/status.sh`` reports the job's state from the exit status the job leaves.
-So every rule runs the way it would on a cluster, from its own job script, with only
-the files on disk in common, and the results must equal those of the local run.
+``status.sh`` reports the job's state from the exit status the job leaves, and
+``cancel.sh`` stops a job as ``scancel`` would. So every rule runs the way it would on a
+cluster, from its own job script, with only the files on disk in common.
+
+The run is killed (SIGTERM to Snakemake, as a login node's session would end) once a few
+jobs have finished: nothing half-written may remain under a final name, and a rerun
+through the same executor must complete the workflow with the numbers of the
+uninterrupted local run (``smoke_run``).
 """
 
 import math
+import signal
+import subprocess
+import sys
+import time
 from pathlib import Path
 
 import numpy as np
@@ -15,11 +24,20 @@ import pytest
 
 from restitution.io import read_dataset
 
-from conftest import is_timing, output_of, smoke_workdir, snakemake
+from conftest import SNAKEFILE, is_timing, output_of, smoke_workdir, snakemake
 
 pytestmark = pytest.mark.workflow
 
 CLUSTER = Path(__file__).resolve().parent / "cluster"
+
+
+def _executor_args():
+    return ["--executor", "cluster-generic",
+            "--cluster-generic-submit-cmd", str(CLUSTER / "submit.sh"),
+            "--cluster-generic-status-cmd", str(CLUSTER / "status.sh"),
+            "--cluster-generic-cancel-cmd", str(CLUSTER / "cancel.sh"),
+            "--jobs", "6", "--latency-wait", "10", "--seconds-between-status-checks", "1",
+            "--quiet"]  # fmt: skip
 
 
 def _assert_equal_to_rounding(actual, desired, where):
@@ -31,33 +49,55 @@ def _assert_equal_to_rounding(actual, desired, where):
 
 @pytest.fixture(scope="module")
 def cluster_run(tmp_path_factory):
+    """(workdir, spool of the rerun, what the kill left, the rerun's process)."""
+    import os
+
     workdir = smoke_workdir(tmp_path_factory.mktemp("cluster"))
-    spool = workdir / "spool"
+    killed_spool, spool = workdir / "spool_killed", workdir / "spool"
+    killed_spool.mkdir()
     spool.mkdir()
-    completed = snakemake(
-        "--executor", "cluster-generic",
-        "--cluster-generic-submit-cmd", str(CLUSTER / "submit.sh"),
-        "--cluster-generic-status-cmd", str(CLUSTER / "status.sh"),
-        "--jobs", "2", "--latency-wait", "10", "--seconds-between-status-checks", "1",
-        "--quiet",
-        workdir=workdir, env={"RESTITUTION_CLUSTER_SPOOL": str(spool)},
-    )  # fmt: skip
-    return workdir, spool, completed
+    results = workdir / "results" / "smoke"
+    argv = [sys.executable, "-m", "snakemake", "-s", str(SNAKEFILE), "--directory",
+            str(workdir), *_executor_args()]  # fmt: skip
+    env = os.environ | {"RESTITUTION_CLUSTER_SPOOL": str(killed_spool)}
+    run = subprocess.Popen(argv, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True,
+                           env=env)  # fmt: skip
+    deadline = time.monotonic() + 600
+    while len(list(results.rglob("*.nc"))) < 8 and run.poll() is None:
+        assert time.monotonic() < deadline, "the cluster run wrote too little in 10 minutes"
+        time.sleep(0.5)
+    assert run.poll() is None, "the cluster run ended before it could be killed"
+    run.send_signal(signal.SIGTERM)
+    _, stderr = run.communicate(timeout=300)
+    time.sleep(2)  # let the cancelled jobs' processes end
+    left = {"returncode": run.returncode, "stderr": stderr,
+            "files": sorted(results.rglob("*.nc"))}  # fmt: skip
+    rerun = snakemake(*_executor_args(), workdir=workdir,
+                      env={"RESTITUTION_CLUSTER_SPOOL": str(spool)})  # fmt: skip
+    return workdir, spool, left, rerun
 
 
-def test_every_job_ran_as_its_own_job_and_succeeded(cluster_run):
-    workdir, spool, completed = cluster_run
-    assert completed.returncode == 0, output_of(completed)
+def test_the_killed_run_left_nothing_half_written(cluster_run):
+    _, _, left, _ = cluster_run
+    assert left["returncode"] != 0, "a killed run must not report success"
+    assert left["files"], "the kill came before any result"
+    for path in left["files"]:
+        read_dataset(path)  # every file under a final name is complete (atomic writes)
+
+
+def test_every_job_of_the_rerun_ran_as_its_own_job_and_succeeded(cluster_run):
+    workdir, spool, left, rerun = cluster_run
+    assert rerun.returncode == 0, output_of(rerun) + left["stderr"]
     statuses = {p.stem: p.read_text().strip() for p in spool.glob("*.status")}
-    outputs = list((workdir / "results" / "smoke").rglob("*.nc"))
-    # one submitted job per rule instance, each a process of its own that exited 0
-    assert len(statuses) >= 20 and len(statuses) >= len(outputs) // 4, len(statuses)
+    # one submitted job per rule instance not finished before the kill, each a process of
+    # its own that exited 0
+    assert len(statuses) >= 50, len(statuses)
     assert set(statuses.values()) == {"0"}, statuses
 
 
 def test_cluster_results_equal_the_local_run(cluster_run, smoke_run):
-    workdir, _, completed = cluster_run
-    assert completed.returncode == 0, output_of(completed)
+    workdir, _, left, rerun = cluster_run
+    assert rerun.returncode == 0, output_of(rerun) + left["stderr"]
     local_dir, local = smoke_run
     assert local.returncode == 0, output_of(local)
     ours = sorted((workdir / "results" / "smoke").rglob("*.nc"))
@@ -73,8 +113,8 @@ def test_cluster_results_equal_the_local_run(cluster_run, smoke_run):
         for name in a.data_vars:
             if is_timing(name, a[name]):
                 continue
-            # to rounding: a job's thread count may differ from the local run's, and with it
-            # the order of a parallel sum (1e-13 seen in rod_modes/quiet)
+            # to rounding: a job's thread count under another executor may differ (numpy's
+            # BLAS), and with it the order of a sum (6e-14 seen in rod_modes/quiet)
             _assert_equal_to_rounding(a[name].values, b[name].values, f"{path}:{name}")
             compared += 1
         for key, value in a.attrs.items():

@@ -273,6 +273,17 @@ def sound_peak_realisations(system):
             for k in range(config["sound_peaks"]["realisations"])]  # fmt: skip
 
 
+def config_values(section, *keys):
+    """The values a job reads from ``config`` (``section`` dotted, e.g. "pbeta.benchmark";
+    no keys: all of it), with the base seed, for its ``params``: Snakemake's params trigger
+    then reruns the job when one of them changes, and only then."""
+    values = config
+    for part in section.split("."):
+        values = values[part]
+    chosen = {key: values[key] for key in keys} if keys else dict(values)
+    return {"base_seed": config["base_seed"], section: chosen}
+
+
 def sound_peak_settings(wildcards):
     """Every config value one sound-peak run reads, as its params: a change to any of them
     (and to no other) reruns it."""

@@ -14,6 +14,8 @@ rule dsf_run:
         f"{RESULTS}/logs/dsf_{{name}}.log",
     benchmark:
         f"{RESULTS}/benchmarks/jobs/dsf_{{name}}.tsv",
+    params:
+        settings=config_values("dsf", "n_particles", "t_max", "density_modes", "sample_interval") | config_values("gas", "n_modes", "gamma", "pbeta_form"),  # a change reruns the job
     wildcard_constraints:
         name="|".join(DSF_RUNS),
     threads: 1
@@ -35,6 +37,8 @@ rule dsf_spectra:
         f"{RESULTS}/logs/dsf_spectra.log",
     benchmark:
         f"{RESULTS}/benchmarks/jobs/dsf_spectra.tsv",
+    params:
+        settings=config_values("dsf", "segments"),  # a change reruns the job
     threads: 1
     script:
         "../scripts/dsf_spectra.py"
@@ -50,6 +54,8 @@ rule dsf_sound:
         f"{RESULTS}/logs/dsf_sound.log",
     benchmark:
         f"{RESULTS}/benchmarks/jobs/dsf_sound.tsv",
+    params:
+        settings=config_values("dsf", "sound"),  # a change reruns the job
     threads: 1
     resources:
         mem_mb=4000,

@@ -101,6 +101,8 @@ rule gas_bench_event_loop:
         f"{RESULTS}/logs/gas_bench_event_loop.log",
     benchmark:
         f"{RESULTS}/benchmarks/jobs/gas_bench_event_loop.tsv",
+    params:
+        settings=config_values("gas", "benchmark_sizes", "gamma", "pbeta_form"),  # a change reruns the job
     threads: 1  # single-core throughput
     resources:
         mem_mb=1000,

@@ -17,6 +17,7 @@ rule pbeta_mc:
     benchmark:
         f"{RESULTS}/benchmarks/jobs/pbeta_mc_{{p}}-{{s}}.tsv",
     params:
+        settings=config_values("pbeta", "beta", "samples_per_beta", "resolution", "bins"),  # a change reruns the job
         gamma=lambda wc: gamma_from_tag(wc.p, wc.s),
     # One thread per gamma: the gammas run side by side, and no job waits for two
     # free cores while a long single-threaded gas run holds one.
@@ -38,6 +39,8 @@ rule pbeta_trajectory:
         f"{RESULTS}/logs/pbeta_trajectory.log",
     benchmark:
         f"{RESULTS}/benchmarks/jobs/pbeta_trajectory.tsv",
+    params:
+        settings=config_values("pbeta.trajectory"),  # a change reruns the job
     threads: 1
     resources:
         mem_mb=500,
@@ -54,6 +57,8 @@ rule pbeta_bench_exact:
         f"{RESULTS}/logs/pbeta_bench_exact.log",
     benchmark:
         f"{RESULTS}/benchmarks/jobs/pbeta_bench_exact.tsv",
+    params:
+        settings=config_values("pbeta.benchmark", "gamma", "betas", "resolutions", "samples", "reference_resolution", "target_bias"),  # a change reruns the job
     threads: 1  # measures single-core throughput
     resources:
         mem_mb=2000,
@@ -70,6 +75,8 @@ rule pbeta_bench_small_beta:
         f"{RESULTS}/logs/pbeta_bench_small_beta.log",
     benchmark:
         f"{RESULTS}/benchmarks/jobs/pbeta_bench_small_beta.tsv",
+    params:
+        settings=config_values("pbeta.benchmark.small_beta"),  # a change reruns the job
     threads: 1  # measures single-core throughput
     resources:
         mem_mb=2000,
@@ -172,6 +179,8 @@ rule pbeta_stability:
         f"{RESULTS}/logs/pbeta_stability_{{p}}-{{s}}.log",
     benchmark:
         f"{RESULTS}/benchmarks/jobs/pbeta_stability_{{p}}-{{s}}.tsv",
+    params:
+        settings=config_values("pbeta", "stability_grid"),  # a change reruns the job
     threads: 1
     resources:
         mem_mb=1000,
@@ -265,6 +274,8 @@ rule pbeta_bench_samplers:
         f"{RESULTS}/logs/pbeta_bench_samplers_{{p}}-{{s}}.log",
     benchmark:
         f"{RESULTS}/benchmarks/jobs/pbeta_bench_samplers_{{p}}-{{s}}.tsv",
+    params:
+        settings=config_values("pbeta.benchmark", "sampler_samples"),  # a change reruns the job
     threads: 1  # measures single-core throughput
     resources:
         mem_mb=1500,

@@ -12,6 +12,7 @@ rule rod_modes_quiet:
     benchmark:
         f"{RESULTS}/benchmarks/jobs/rod_modes_quiet_{{p}}-{{s}}.tsv",
     params:
+        settings=config_values("rod_modes.quiet"),  # a change reruns the job
         gamma=lambda wc: gamma_from_tag(wc.p, wc.s),
     threads: 1
     resources:
@@ -30,6 +31,7 @@ rule rod_modes_sample:
     benchmark:
         f"{RESULTS}/benchmarks/jobs/rod_modes_sample_{{p}}-{{s}}_beta{{beta}}_n{{n}}.tsv",
     params:
+        settings=config_values("rod_modes.conjecture"),  # a change reruns the job
         gamma=lambda wc: gamma_from_tag(wc.p, wc.s),
         samples=lambda wc: rod_modes_samples(wc.n),
     wildcard_constraints:
@@ -52,6 +54,7 @@ rule rod_modes_exact:
     benchmark:
         f"{RESULTS}/benchmarks/jobs/rod_modes_exact_{{p}}-{{s}}_beta{{beta}}.tsv",
     params:
+        settings=config_values("rod_modes.conjecture"),  # a change reruns the job
         gamma=lambda wc: gamma_from_tag(wc.p, wc.s),
     wildcard_constraints:
         beta=r"[0-9.e+-]+",
@@ -74,6 +77,8 @@ rule rod_modes_conjecture:
         f"{RESULTS}/logs/rod_modes_conjecture.log",
     benchmark:
         f"{RESULTS}/benchmarks/jobs/rod_modes_conjecture.tsv",
+    params:
+        settings=config_values("rod_modes.conjecture"),  # a change reruns the job
     threads: 1
     resources:
         mem_mb=1000,
@@ -90,6 +95,8 @@ rule rod_modes_bench:
         f"{RESULTS}/logs/rod_modes_bench.log",
     benchmark:
         f"{RESULTS}/benchmarks/jobs/rod_modes_bench.tsv",
+    params:
+        settings=config_values("rod_modes.benchmark"),  # a change reruns the job
     threads: 1  # single-core throughput
     resources:
         mem_mb=1000,
@@ -106,6 +113,8 @@ rule rod_modes_fixed_step:
         f"{RESULTS}/logs/rod_modes_fixed_step.log",
     benchmark:
         f"{RESULTS}/benchmarks/jobs/rod_modes_fixed_step.tsv",
+    params:
+        settings=config_values("rod_modes.fixed_step"),  # a change reruns the job
     threads: 1  # single-core throughput
     resources:
         mem_mb=1000,
