@@ -7,8 +7,10 @@
 set -euo pipefail
 jobscript="$1"
 spool="${RESTITUTION_CLUSTER_SPOOL:?set RESTITUTION_CLUSTER_SPOOL to a directory}"
+# The job must not hold this script's stdout open: Snakemake reads it to its end for the
+# job id, and would wait for the job (one job at a time).
 (
-    bash "$jobscript" > "$jobscript.out" 2>&1 < /dev/null
+    bash "$jobscript" < /dev/null
     echo $? > "$spool/$BASHPID.status"
-) &
+) > "$jobscript.out" 2>&1 < /dev/null &
 echo "$!"
