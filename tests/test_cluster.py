@@ -42,7 +42,9 @@ def _executor_args():
 
 def _assert_equal_to_rounding(actual, desired, where):
     if np.issubdtype(np.asarray(actual).dtype, np.floating):
-        np.testing.assert_allclose(actual, desired, rtol=1e-12, atol=0, err_msg=where)
+        # relative 1e-12, and absolute 1e-12 for differences of nearly equal numbers
+        # (rod_modes/quiet's ε − γ carries the 6e-14 of ε at 0.008)
+        np.testing.assert_allclose(actual, desired, rtol=1e-12, atol=1e-12, err_msg=where)
     else:
         np.testing.assert_array_equal(actual, desired, err_msg=where)
 
