@@ -126,3 +126,16 @@ def test_cluster_results_equal_the_local_run(cluster_run, smoke_run):
                     math.isnan(value) and math.isnan(other)
                 ), (path, key)
     assert compared > 100
+
+
+def test_the_slurm_profile_is_current(tmp_path):
+    """workflow/profiles/slurm is read by the installed Snakemake and SLURM executor plugin:
+    a dry run of the smoke workflow through it plans every job (an option either no longer
+    knows, or a resource a job asks for in a form the plugin refuses, stops it)."""
+    workdir = smoke_workdir(tmp_path)
+    profile = CLUSTER.parents[1] / "workflow" / "profiles" / "slurm"
+    completed = snakemake("--profile", str(profile), "-n", workdir=workdir)
+    assert completed.returncode == 0, output_of(completed)
+    assert "sound_peaks_run" in completed.stdout and "total" in completed.stdout, output_of(
+        completed
+    )
