@@ -378,6 +378,21 @@ def _unlink_quietly(path: Path) -> None:
         pass
 
 
+def _replace_atomically(path: Path, write) -> None:
+    """Write ``path`` through ``write(temporary_path)``: the target either keeps its old
+    content or gets the complete new one (temporary sibling, fsync, rename)."""
+    tmp = _temporary_sibling(path)
+    try:
+        write(tmp)
+        _fsync_file(tmp)
+        os.replace(tmp, path)
+    except BaseException:
+        # BaseException: an interrupted job (KeyboardInterrupt, SIGTERM turned
+        # into SystemExit) must not leave temporary files behind either.
+        _unlink_quietly(tmp)
+        raise
+
+
 def write_dataset(
     ds: xr.Dataset,
     path: str | os.PathLike[str],
@@ -421,16 +436,9 @@ def write_dataset(
     out = _encode_complex(ds.copy(deep=False))
     out.attrs = {**ds.attrs, **provenance_attrs(config, seed, **extra)}
     path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = _temporary_sibling(path)
-    try:
-        out.to_netcdf(tmp, engine="netcdf4", format="NETCDF4", encoding=_encoding(out))
-        _fsync_file(tmp)
-        os.replace(tmp, path)
-    except BaseException:
-        # BaseException: an interrupted job (KeyboardInterrupt, SIGTERM turned
-        # into SystemExit) must not leave temporary files behind either.
-        _unlink_quietly(tmp)
-        raise
+    encoding = _encoding(out)
+    _replace_atomically(path, lambda tmp: out.to_netcdf(tmp, engine="netcdf4", format="NETCDF4",
+                                                        encoding=encoding))  # fmt: skip
     _fsync_directory(path.parent)
     return path
 
@@ -454,16 +462,7 @@ def write_text(text: str, path: str | os.PathLike[str]) -> Path:
     """
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = _temporary_sibling(path)
-    try:
-        with open(tmp, "w", encoding="utf-8", newline="") as handle:
-            handle.write(text)
-            handle.flush()
-            os.fsync(handle.fileno())
-        os.replace(tmp, path)
-    except BaseException:
-        _unlink_quietly(tmp)
-        raise
+    _replace_atomically(path, lambda tmp: tmp.write_text(text, encoding="utf-8", newline=""))
     _fsync_directory(path.parent)
     return path
 
@@ -544,15 +543,8 @@ def save_figure(fig: Any, path: str | os.PathLike[str]) -> list[Path]:
             ),  # fmt: skip
             (targets[1], {"format": "pdf", "metadata": {"CreationDate": None}}),
         ):
-            tmp = _temporary_sibling(target)
-            try:
-                # format must be explicit: the temporary name ends in .tmp.
-                fig.savefig(tmp, **options)
-                _fsync_file(tmp)
-                os.replace(tmp, target)
-            except BaseException:
-                _unlink_quietly(tmp)
-                raise
+            # format must be explicit: the temporary name ends in .tmp.
+            _replace_atomically(target, lambda tmp, options=options: fig.savefig(tmp, **options))
     finally:
         plt.close(fig)
     _fsync_directory(stem.parent)
