@@ -516,36 +516,26 @@ def _gas_claims(config) -> Iterator[Claim | str]:
             1.0, 0.0, source, _completed)  # fmt: skip
     else:
         yield from ("gas_stationary_energy", "gas_collision_rate", "gas_no_collapse_exact")
-    approximate = _gas_run(config, "approximate")
-    if approximate is not None:
-        yield Claim(
-            "gas_no_collapse_approximate", "sec. 3.2.2, 3.4, Fig. 3.9",
-            f"the stochastic ε of the analytic p_β prevents the inelastic collapse; ours: 1 "
-            f"if the approximate-rule run {approximate} reaches its t_max (status "
-            "'completed')",
-            1.0, 0.0, (f"gas/{approximate}.nc",), _completed)  # fmt: skip
-    else:
-        yield "gas_no_collapse_approximate"
-    constant = _gas_run(config, "constant")
-    if constant is not None:
-        yield Claim(
-            "gas_constant_collapse", "sec. 3.2.2, 3.3.1, Figs. 3.1–3.2",
-            f"with a constant ε the gas runs into the inelastic collapse; ours: 1 if the "
-            f"run {constant} breaks off before t_max (status 'inelastic_collapse', or "
-            "'precision_limit', which is how a collapse ends with positions as the state)",
-            1.0, 0.0, (f"gas/{constant}.nc",), _collapsed)  # fmt: skip
-    else:
-        yield "gas_constant_collapse"
-    damped = _gas_run(config, "damped")
-    if damped is not None:
-        yield Claim(
-            "gas_damped_no_collapse", "sec. 3.5.2, 3.6, Figs. 3.13–3.14",
-            f"damped baths do not bring back the inelastic collapse: the clusters stick "
-            f"until one is left; ours: 1 if the damped run {damped} reaches its t_max "
-            "(status 'completed')",
-            1.0, 0.0, (f"gas/{damped}.nc",), _completed)  # fmt: skip
-    else:
-        yield "gas_damped_no_collapse"
+    # Whether a run of each role reaches t_max (or, for the constant rule, breaks off).
+    statuses = (
+        ("approximate", "gas_no_collapse_approximate", "sec. 3.2.2, 3.4, Fig. 3.9",
+         "the stochastic ε of the analytic p_β prevents the inelastic collapse; ours: 1 if the "
+         "approximate-rule run {run} reaches its t_max (status 'completed')", _completed),
+        ("constant", "gas_constant_collapse", "sec. 3.2.2, 3.3.1, Figs. 3.1–3.2",
+         "with a constant ε the gas runs into the inelastic collapse; ours: 1 if the run {run} "
+         "breaks off before t_max (status 'inelastic_collapse', or 'precision_limit', which is "
+         "how a collapse ends with positions as the state)", _collapsed),
+        ("damped", "gas_damped_no_collapse", "sec. 3.5.2, 3.6, Figs. 3.13–3.14",
+         "damped baths do not bring back the inelastic collapse: the clusters stick until one "
+         "is left; ours: 1 if the damped run {run} reaches its t_max (status 'completed')",
+         _completed),
+    )  # fmt: skip
+    for role, key, section, text, extract in statuses:
+        run = _gas_run(config, role)
+        if run is None:
+            yield key
+        else:
+            yield Claim(key, section, text.format(run=run), 1.0, 0.0, (f"gas/{run}.nc",), extract)
     ensemble = gas.get("ensemble") or {}
     if {"exact", "approximate"} <= set(ensemble.get("rules", [])) and ensemble.get("seeds", 0) > 1:
         yield Claim(
