@@ -13,6 +13,7 @@ uninterrupted local run (``smoke_run``).
 """
 
 import math
+import os
 import signal
 import subprocess
 import sys
@@ -52,8 +53,6 @@ def _assert_equal_to_rounding(actual, desired, where):
 @pytest.fixture(scope="module")
 def cluster_run(tmp_path_factory):
     """(workdir, spool of the rerun, what the kill left, the rerun's process)."""
-    import os
-
     workdir = smoke_workdir(tmp_path_factory.mktemp("cluster"))
     killed_spool, spool = workdir / "spool_killed", workdir / "spool"
     killed_spool.mkdir()
