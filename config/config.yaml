@@ -1,4 +1,6 @@
-# The thesis' sizes. Every key is documented in workflow/schemas/config.schema.yaml.
+# The default reproduction: the thesis' sizes, except where a run would not fit the whole
+# run into 60 minutes on two cores (gas.runs.exact_10k; config/thesis_full.yaml restores
+# it). Every key is documented in workflow/schemas/config.schema.yaml.
 run_name: thesis
 base_seed: 2000
 
@@ -38,8 +40,11 @@ gas:
   pbeta_ks_threshold: 0.05  # record the collisions at beta where the form's KS exceeds this
   benchmark_sizes: [100, 1000, 10000, 100000]   # event loop: tree vs O(N) scan
   runs:
-    exact_10k:       {rule: exact, n_particles: 10000, t_max: 1.0e+5, initial: cold,
-                      snapshot_times: [14000, 20000, 100000]}
+    # The thesis runs to t = 1e5 (config/thesis_full.yaml: 8.7e7 collisions, 40-66 min of
+    # one core); at N_mod = 10 the gas is stationary from t ~ 1e3 (docs/gas.md), so the
+    # default stops at 2e4, its last snapshot.
+    exact_10k:       {rule: exact, n_particles: 10000, t_max: 2.0e+4, initial: cold,
+                      snapshot_times: [14000, 20000]}
     exact_50:        {rule: exact, n_particles: 50, t_max: 1.0e+4, initial: cold}
     constant_10k:    {rule: constant, n_particles: 10000, t_max: 1.0e+5, initial: cold, state: gaps}
     approximate_10k: {rule: approximate, n_particles: 10000, t_max: 1.0e+6, initial: cold,
