@@ -58,6 +58,10 @@ gas:
                       damping_time: 100.0}
   n_modes_sweep: {values: [1, 10, 100], rule: approximate, n_particles: 1000, t_max: 1.0e+4}
   ensemble: {rules: [exact, approximate], seeds: 10, n_particles: 1000, t_max: 2000.0}
+  # Where the constant rule collapses (cold start; the atlas' stability map, docs/atlas.md).
+  collapse_map: {n_particles: [10, 20, 50, 100, 200, 500, 1000, 2000],
+                 epsilon: [0.3, 0.5, 0.7, 0.8, 0.85, 0.9, 0.95, 0.98, 0.99],
+                 t_max: 1000.0, seeds: 3, max_collisions: 20000000}
 
 dsf:
   # Ch. 3.5.1: equilibrium gas (approximate rule, baths at equipartition) and the ideal gas

@@ -42,6 +42,7 @@ gas:
                         n_modes: 100, snapshot_times: [50.0, 100.0]}
   n_modes_sweep: {values: [1, 10], rule: approximate, n_particles: 50, t_max: 50.0}
   ensemble: {rules: [exact, approximate], seeds: 2, n_particles: 40, t_max: 20.0}
+  collapse_map: {n_particles: [10, 100], epsilon: [0.5, 0.9], t_max: 100.0, seeds: 1, max_collisions: 1000000}
 
 dsf:
   n_particles: 200

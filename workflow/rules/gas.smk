@@ -64,6 +64,24 @@ rule gas_ensemble_summary:
         "../scripts/gas_ensemble_summary.py"
 
 
+rule gas_collapse_map:
+    """Cold-start runs of the constant rule over N and epsilon: which collapse (ch. 3.3.2)."""
+    output:
+        f"{RESULTS}/gas/collapse_map.nc",
+    log:
+        f"{RESULTS}/logs/gas_collapse_map.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/jobs/gas_collapse_map.tsv",
+    params:
+        settings=config_values("gas", "collapse_map", "gamma", "n_modes"),  # a change reruns it
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=30,
+    script:
+        "../scripts/gas_collapse_map.py"
+
+
 rule gas_figure:
     input:
         unpack(gas_figure_inputs),

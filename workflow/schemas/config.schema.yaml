@@ -173,7 +173,7 @@ properties:
     description: "Ch. 3: the one-dimensional granular gas of vibrating rods on a ring."
     additionalProperties: false
     required: [gamma, n_modes, exact_resolution, pbeta_form, pbeta_ks_threshold, runs,
-               n_modes_sweep, ensemble, benchmark_sizes]
+               n_modes_sweep, ensemble, collapse_map, benchmark_sizes]
     properties:
       pbeta_form:
         type: string
@@ -234,6 +234,23 @@ properties:
           seeds: {type: integer, minimum: 1, description: Runs per rule.}
           n_particles: {type: integer, minimum: 2, description: Number of rods (even).}
           t_max: {type: number, exclusiveMinimum: 0, description: End time.}
+      collapse_map:
+        type: object
+        description: >-
+          Where the constant-epsilon gas collapses (ch. 3.3.2): cold-start runs of the
+          constant rule over a grid of N and epsilon (restitution.gas.collapse_map).
+        additionalProperties: false
+        required: [n_particles, epsilon, t_max, seeds, max_collisions]
+        properties:
+          n_particles: {type: array, minItems: 1, items: {type: integer, minimum: 2, multipleOf: 2},
+                        description: "N of the rows (even: the rod types alternate)."}
+          epsilon: {type: array, minItems: 1,
+                    items: {type: number, exclusiveMinimum: 0, maximum: 1},
+                    description: "Constant restitution coefficients of the columns, 0 < eps <= 1."}
+          t_max: {type: number, exclusiveMinimum: 0, description: End time of every run.}
+          seeds: {type: integer, minimum: 1, description: Realisations per (N, epsilon).}
+          max_collisions: {type: integer, minimum: 1,
+                           description: "Collision budget of a run (beyond it: undecided)."}
   dsf:
     type: object
     description: "Ch. 3.5.1: dynamic structure factor of the equilibrium gas and of the ideal gas."

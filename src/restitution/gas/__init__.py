@@ -7,6 +7,7 @@ References
    Göttingen (2000).
 """
 
+from .collapse import collapse_map
 from .simulation import DEFAULT_N_MODES, simulate
 from .structure_factor import (
     dynamic_structure_factor,
@@ -16,6 +17,7 @@ from .structure_factor import (
 
 __all__ = [
     "DEFAULT_N_MODES",
+    "collapse_map",
     "dynamic_structure_factor",
     "intermediate_scattering_function",
     "simulate",
