@@ -37,8 +37,9 @@ def is_timing(name, variable=None):
     """Whether a result (a data variable, or an attribute by name) is a measured time or
     rate, or derived from one (a cost), rather than a number the computation determines."""
     units = "" if variable is None else str(variable.attrs.get("units", ""))
-    # "evaluations": the contact search's work count, which depends on how a multithreaded
-    # batch was split between threads (seen to differ between two runs by up to 8 %)
+    # "evaluations": the contact search's work count. Its certified steps branch on
+    # rounding-level differences, so it differed between two runs of one job (82 of 200
+    # collisions, by up to 8 %) while their ε agreed to rounding.
     words = ("wall", "time_s", "per_second", "cost", "seconds", "evaluations")
     return units in TIMING_UNITS or any(word in name for word in words)
 

@@ -10,14 +10,25 @@ The run is killed (SIGTERM to Snakemake, as a login node's session would end) on
 jobs have finished: nothing half-written may remain under a final name, and a rerun
 through the same executor must complete the workflow with the numbers of the
 uninterrupted local run (``smoke_run``).
+
+Snakemake 9.27 answers SIGTERM by finishing the running jobs, but its handler takes the
+scheduler's lock (``JobScheduler.exit_gracefully``), a non-reentrant ``threading.Lock``
+that the main thread, where Python runs signal handlers, also holds while it selects jobs.
+A signal in that moment leaves Snakemake waiting for itself: one CI run hung there, its
+log ending at "Select jobs to execute...". So, as a session manager ends a process that
+outlives its grace period, the test then dumps Snakemake's stacks into the log, kills it
+(SIGKILL), cancels the jobs it had submitted and unlocks the directory: the rerun faces
+the harder case, jobs killed mid-write and Snakemake's own records cut off.
 """
 
 import math
 import os
+import re
 import signal
 import subprocess
 import sys
 import time
+import warnings
 from pathlib import Path
 
 import numpy as np
@@ -41,6 +52,42 @@ def _executor_args():
             "--quiet"]  # fmt: skip
 
 
+#: Snakemake's command line, with its stacks dumped to stderr on SIGUSR1.
+_SNAKEMAKE_WITH_STACKS = (
+    "import faulthandler, signal, sys; faulthandler.register(signal.SIGUSR1, all_threads=True);"
+    " from snakemake.cli import main; sys.argv[0] = 'snakemake'; main()"
+)
+#: What Snakemake logs once its SIGTERM handler has run (the graceful shutdown has begun).
+_SHUTTING_DOWN = "Will exit after finishing currently running jobs"
+
+
+def _terminate(run, log, spool, workdir):
+    """SIGTERM to Snakemake; if its handler has not run within a minute, stacks, SIGKILL,
+    the submitted jobs cancelled and the directory unlocked. Returns whether it was forced."""
+    run.send_signal(signal.SIGTERM)
+    deadline = time.monotonic() + 60
+    while run.poll() is None and _SHUTTING_DOWN not in log.read_text():
+        if time.monotonic() > deadline:
+            break
+        time.sleep(0.5)
+    if run.poll() is not None or _SHUTTING_DOWN in log.read_text():
+        run.wait(timeout=600)  # the running jobs finish first
+        return False
+    run.send_signal(signal.SIGUSR1)
+    time.sleep(2)
+    run.kill()
+    run.wait(timeout=60)
+    submitted = re.findall(r"external jobid '(\d+)'", log.read_text())
+    unfinished = [job for job in submitted if not (spool / f"{job}.status").exists()]
+    subprocess.run([str(CLUSTER / "cancel.sh"), *unfinished], check=True)
+    unlocked = snakemake("--unlock", workdir=workdir)
+    assert unlocked.returncode == 0, output_of(unlocked)
+    stacks = log.read_text().rpartition("Select jobs to execute...")[2]
+    warnings.warn(f"Snakemake did not start its shutdown within 60 s of SIGTERM; killed:\n"
+                  f"{stacks[-3000:]}", stacklevel=2)  # fmt: skip
+    return True
+
+
 def _assert_equal_to_rounding(actual, desired, where):
     if np.issubdtype(np.asarray(actual).dtype, np.floating):
         # relative 1e-12, and absolute 1e-12 for differences of nearly equal numbers
@@ -58,20 +105,21 @@ def cluster_run(tmp_path_factory):
     killed_spool.mkdir()
     spool.mkdir()
     results = workdir / "results" / "smoke"
-    argv = [sys.executable, "-m", "snakemake", "-s", str(SNAKEFILE), "--directory",
-            str(workdir), *_executor_args()]  # fmt: skip
+    argv = [sys.executable, "-c", _SNAKEMAKE_WITH_STACKS, "-s", str(SNAKEFILE),
+            "--directory", str(workdir), *_executor_args()]  # fmt: skip
     env = os.environ | {"RESTITUTION_CLUSTER_SPOOL": str(killed_spool)}
-    run = subprocess.Popen(argv, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True,
-                           env=env)  # fmt: skip
-    deadline = time.monotonic() + 600
-    while len(list(results.rglob("*.nc"))) < 8 and run.poll() is None:
-        assert time.monotonic() < deadline, "the cluster run wrote too little in 10 minutes"
-        time.sleep(0.5)
-    assert run.poll() is None, "the cluster run ended before it could be killed"
-    run.send_signal(signal.SIGTERM)
-    _, stderr = run.communicate(timeout=300)
+    log = workdir / "killed_run.log"
+    with log.open("w") as stderr:
+        run = subprocess.Popen(argv, stdout=subprocess.DEVNULL, stderr=stderr, text=True,
+                               env=env)  # fmt: skip
+        deadline = time.monotonic() + 600
+        while len(list(results.rglob("*.nc"))) < 8 and run.poll() is None:
+            assert time.monotonic() < deadline, "the cluster run wrote too little in 10 minutes"
+            time.sleep(0.5)
+        assert run.poll() is None, "the cluster run ended before it could be killed"
+        forced = _terminate(run, log, killed_spool, workdir)
     time.sleep(2)  # let the cancelled jobs' processes end
-    left = {"returncode": run.returncode, "stderr": stderr,
+    left = {"returncode": run.returncode, "stderr": log.read_text(), "forced": forced,
             "files": sorted(results.rglob("*.nc"))}  # fmt: skip
     rerun = snakemake(*_executor_args(), workdir=workdir,
                       env={"RESTITUTION_CLUSTER_SPOOL": str(spool)})  # fmt: skip
