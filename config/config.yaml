@@ -54,8 +54,10 @@ gas:
     clusters_10k:    {rule: approximate, n_particles: 10000, t_max: 1.0e+5, initial: cold,
                       n_modes: 100, snapshot_times: [14000, 20000, 100000]}
     # Damping time, not stated in the thesis (docs/gas.md).
+    # Gaps as the state: with positions the run stops at the float spacing of its
+    # clusters' gaps, round-off that is not a collapse (docs/gas.md, damped gas).
     damped_1k:       {rule: approximate, n_particles: 1000, t_max: 1.0e+6, initial: cold,
-                      damping_time: 100.0}
+                      damping_time: 100.0, state: gaps}
   n_modes_sweep: {values: [1, 10, 100], rule: approximate, n_particles: 1000, t_max: 1.0e+4}
   ensemble: {rules: [exact, approximate], seeds: 10, n_particles: 1000, t_max: 2000.0}
   # Where the constant rule collapses (cold start; the atlas' stability map, docs/atlas.md).

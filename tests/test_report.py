@@ -100,7 +100,7 @@ def test_start_page_renders_without_console_errors(report, browser):
 
     html, _ = report
     browser.get(html.as_uri())
-    for category in ("Ch. 2", "Ch. 3.5", "Scorecard", "Sound peaks (KPZ)"):
+    for category in ("Ch. 2", "Ch. 3.5", "Scorecard", "Sound peaks (KPZ)", "Atlas"):
         _label(browser, category)
     assert _console_errors(browser) == []
     # next to the run's results, not among them (figures there come as PNG and PDF)
@@ -133,12 +133,18 @@ def test_scorecard_opens_as_a_table(report, browser):
     assert _console_errors(browser) == []
 
 
-def test_a_figure_opens_with_its_caption(report, browser):
+@pytest.mark.parametrize(
+    ("menu", "caption"),
+    [(("Ch. 3.5", "fig_3_10"), "thesis Fig. 3.10"),
+     (("Atlas", "stability map"), "Stability map: where each method fails")],
+    ids=["fig_3_10", "atlas_stability"],
+)  # fmt: skip
+def test_a_figure_opens_with_its_caption(report, browser, menu, caption):
     from selenium.webdriver.common.by import By
     from selenium.webdriver.support.ui import WebDriverWait
 
     html, _ = report
-    _open(browser, html, "Ch. 3.5", "fig_3_10")
+    _open(browser, html, *menu)
 
     def shown(driver):
         images = [img for img in driver.find_elements(By.TAG_NAME, "img")
@@ -151,6 +157,6 @@ def test_a_figure_opens_with_its_caption(report, browser):
     # the caption opens from the file's information button
     browser.find_element(By.CSS_SELECTOR, "a[iconname='information-circle']").click()
     WebDriverWait(browser, 20).until(
-        lambda driver: "thesis Fig. 3.10" in driver.find_element(By.TAG_NAME, "body").text
+        lambda driver: caption in driver.find_element(By.TAG_NAME, "body").text
     )
     assert _console_errors(browser) == []

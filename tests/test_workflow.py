@@ -8,6 +8,7 @@ never touched.
 
 import csv
 import json
+import re
 import subprocess
 import sys
 import textwrap
@@ -239,3 +240,30 @@ def test_scorecard_is_produced_and_follows_its_inputs(smoke_run):
         original.to_netcdf(source)
     rerun_scorecard()
     assert verdicts() == before
+
+
+def test_every_rule_requests_measured_resources_and_keeps_a_benchmark(smoke_run):
+    """Every rule asks for the memory and runtime measured for it (workflow/resources.yaml,
+    written by tools/measure_resources.py, with its headroom over the measurement), and
+    every rule wrote its benchmark file in the smoke run into a directory of its own name,
+    the layout the tool reads."""
+    import yaml
+
+    workdir, completed = smoke_run
+    assert completed.returncode == 0, output_of(completed)
+    measured = yaml.safe_load((REPO / "workflow" / "resources.yaml").read_text())
+    declared = {}
+    for path in (REPO / "workflow" / "rules").glob("*.smk"):
+        blocks = re.split(r"^(?=(?:rule|checkpoint) \w+:)", path.read_text(), flags=re.M)
+        for block in blocks:
+            if m := re.match(r"(?:rule|checkpoint) (\w+):", block):
+                declared[m.group(1)] = block
+    for name, block in declared.items():
+        assert f'**measured_resources("{name}")' in block, name
+        assert name in measured, name
+    for name, entry in measured.items():
+        assert entry["mem_mb"] >= 1.5 * entry["measured"]["max_rss_mb"], name
+        assert entry["runtime"] * 60 >= 3 * entry["measured"]["max_s"], name
+    jobs = workdir / "results" / "smoke" / "benchmarks" / "jobs"
+    written = {p.name for p in jobs.iterdir() if any(p.glob("*.tsv"))}
+    assert set(declared) <= written, sorted(set(declared) - written)

@@ -30,14 +30,13 @@ rule atlas:
     log:
         f"{RESULTS}/logs/atlas.log",
     benchmark:
-        f"{RESULTS}/benchmarks/jobs/atlas.tsv",
+        f"{RESULTS}/benchmarks/jobs/atlas/atlas.tsv",
     params:
         rod_fixed_step_n_modes=config["rod_modes"]["fixed_step"]["n_modes"],
         sampler_tags=PBETA_FIG_TAGS,
     threads: 1
     resources:
-        mem_mb=1000,
-        runtime=5,
+        **measured_resources("atlas"),
     script:
         "../scripts/atlas.py"
 
@@ -53,11 +52,10 @@ rule atlas_figures:
     log:
         f"{RESULTS}/logs/atlas_figures.log",
     benchmark:
-        f"{RESULTS}/benchmarks/jobs/atlas_figures.tsv",
+        f"{RESULTS}/benchmarks/jobs/atlas_figures/atlas_figures.tsv",
     threads: 1
     resources:
-        mem_mb=1000,
-        runtime=5,
+        **measured_resources("atlas_figures"),
     script:
         "../scripts/fig_atlas.py"
 
@@ -78,11 +76,10 @@ rule atlas_stability:
     log:
         f"{RESULTS}/logs/atlas_stability.log",
     benchmark:
-        f"{RESULTS}/benchmarks/jobs/atlas_stability.tsv",
+        f"{RESULTS}/benchmarks/jobs/atlas_stability/atlas_stability.tsv",
     threads: 1
     resources:
-        mem_mb=1000,
-        runtime=5,
+        **measured_resources("atlas_stability"),
     script:
         "../scripts/fig_atlas_stability.py"
 

@@ -3,6 +3,9 @@
 import os
 import re
 from dataclasses import asdict
+from pathlib import Path
+
+import yaml
 
 from restitution import workflow_support
 from restitution.rods.ratios import parse_gamma, parse_gamma_tag
@@ -10,6 +13,23 @@ from restitution.spheres.sweep import grid as sphere_grid
 
 RUN = config["run_name"]
 RESULTS = f"results/{RUN}"
+
+
+#: Each rule's memory (MB) and runtime (minutes), derived from the benchmark files of a
+#: measured run by tools/measure_resources.py (the file records the measurement).
+_MEASURED_RESOURCES = yaml.safe_load((Path(workflow.basedir) / "resources.yaml").read_text())
+
+
+def measured_resources(rule):
+    """``resources`` of ``rule`` (mem_mb, runtime) from workflow/resources.yaml."""
+    try:
+        entry = _MEASURED_RESOURCES[rule]
+    except KeyError:
+        raise ValueError(
+            f"rule {rule!r} has no measured resources in workflow/resources.yaml: run it "
+            "once and then python tools/measure_resources.py results/<run>"
+        ) from None
+    return {"mem_mb": entry["mem_mb"], "runtime": entry["runtime"]}
 
 
 wildcard_constraints:

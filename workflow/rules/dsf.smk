@@ -13,16 +13,15 @@ rule dsf_run:
     log:
         f"{RESULTS}/logs/dsf_{{name}}.log",
     benchmark:
-        f"{RESULTS}/benchmarks/jobs/dsf_{{name}}.tsv",
+        f"{RESULTS}/benchmarks/jobs/dsf_run/dsf_{{name}}.tsv",
     params:
         settings=config_values("dsf", "n_particles", "t_max", "density_modes", "sample_interval") | config_values("gas", "n_modes", "gamma", "pbeta_form"),  # a change reruns the job
     wildcard_constraints:
         name="|".join(DSF_RUNS),
     threads: 1
-    priority: 5
     resources:
-        mem_mb=3000,
-        runtime=120,
+        **measured_resources("dsf_run"),
+    priority: 5
     script:
         "../scripts/dsf_run.py"
 
@@ -36,10 +35,12 @@ rule dsf_spectra:
     log:
         f"{RESULTS}/logs/dsf_spectra.log",
     benchmark:
-        f"{RESULTS}/benchmarks/jobs/dsf_spectra.tsv",
+        f"{RESULTS}/benchmarks/jobs/dsf_spectra/dsf_spectra.tsv",
     params:
         settings=config_values("dsf", "segments"),  # a change reruns the job
     threads: 1
+    resources:
+        **measured_resources("dsf_spectra"),
     script:
         "../scripts/dsf_spectra.py"
 
@@ -53,12 +54,12 @@ rule dsf_sound:
     log:
         f"{RESULTS}/logs/dsf_sound.log",
     benchmark:
-        f"{RESULTS}/benchmarks/jobs/dsf_sound.tsv",
+        f"{RESULTS}/benchmarks/jobs/dsf_sound/dsf_sound.tsv",
     params:
         settings=config_values("dsf", "sound"),  # a change reruns the job
     threads: 1
     resources:
-        mem_mb=4000,
+        **measured_resources("dsf_sound"),
     script:
         "../scripts/dsf_sound.py"
 
@@ -90,10 +91,12 @@ rule dsf_figure:
     log:
         f"{RESULTS}/logs/{{figure}}.log",
     benchmark:
-        f"{RESULTS}/benchmarks/jobs/{{figure}}.tsv",
+        f"{RESULTS}/benchmarks/jobs/dsf_figure/{{figure}}.tsv",
     wildcard_constraints:
         figure="|".join(DSF_FIGURES),
     threads: 1
+    resources:
+        **measured_resources("dsf_figure"),
     script:
         "../scripts/fig_dsf.py"
 

@@ -10,18 +10,17 @@ rule gas_run:
     log:
         f"{RESULTS}/logs/gas_{{name}}.log",
     benchmark:
-        f"{RESULTS}/benchmarks/jobs/gas_{{name}}.tsv",
+        f"{RESULTS}/benchmarks/jobs/gas_run/gas_{{name}}.tsv",
     params:
         spec=lambda wc: gas_run_spec(wc.name),
     wildcard_constraints:
         name="|".join(list(GAS["runs"]) + GAS_SWEEP),
     threads: 1
+    resources:
+        **measured_resources("gas_run"),
     # The exact N = 10^4 run is the longest job of the default reproduction and needs no
     # input: starting it first keeps the whole run close to its length.
     priority: 20
-    resources:
-        mem_mb=2000,
-        runtime=120,
     script:
         "../scripts/gas_run.py"
 
@@ -35,7 +34,7 @@ rule gas_ensemble_member:
     log:
         f"{RESULTS}/logs/gas_ensemble_{{rule}}_{{seed}}.log",
     benchmark:
-        f"{RESULTS}/benchmarks/jobs/gas_ensemble_{{rule}}_{{seed}}.tsv",
+        f"{RESULTS}/benchmarks/jobs/gas_ensemble_member/gas_ensemble_{{rule}}_{{seed}}.tsv",
     params:
         spec=lambda wc: gas_ensemble_spec(wc.rule, wc.seed),
     wildcard_constraints:
@@ -43,8 +42,7 @@ rule gas_ensemble_member:
         seed=r"\d+",
     threads: 1
     resources:
-        mem_mb=1000,
-        runtime=60,
+        **measured_resources("gas_ensemble_member"),
     script:
         "../scripts/gas_run.py"
 
@@ -58,8 +56,10 @@ rule gas_ensemble_summary:
     log:
         f"{RESULTS}/logs/gas_ensemble_summary.log",
     benchmark:
-        f"{RESULTS}/benchmarks/jobs/gas_ensemble_summary.tsv",
+        f"{RESULTS}/benchmarks/jobs/gas_ensemble_summary/gas_ensemble_summary.tsv",
     threads: 1
+    resources:
+        **measured_resources("gas_ensemble_summary"),
     script:
         "../scripts/gas_ensemble_summary.py"
 
@@ -71,13 +71,12 @@ rule gas_collapse_map:
     log:
         f"{RESULTS}/logs/gas_collapse_map.log",
     benchmark:
-        f"{RESULTS}/benchmarks/jobs/gas_collapse_map.tsv",
+        f"{RESULTS}/benchmarks/jobs/gas_collapse_map/gas_collapse_map.tsv",
     params:
         settings=config_values("gas", "collapse_map", "gamma", "n_modes"),  # a change reruns it
     threads: 1
     resources:
-        mem_mb=1000,
-        runtime=30,
+        **measured_resources("gas_collapse_map"),
     script:
         "../scripts/gas_collapse_map.py"
 
@@ -96,10 +95,12 @@ rule gas_figure:
     log:
         f"{RESULTS}/logs/{{figure}}.log",
     benchmark:
-        f"{RESULTS}/benchmarks/jobs/{{figure}}.tsv",
+        f"{RESULTS}/benchmarks/jobs/gas_figure/{{figure}}.tsv",
     wildcard_constraints:
         figure="|".join(GAS_FIGURES),
     threads: 1
+    resources:
+        **measured_resources("gas_figure"),
     script:
         "../scripts/fig_gas.py"
 
@@ -118,13 +119,12 @@ rule gas_bench_event_loop:
     log:
         f"{RESULTS}/logs/gas_bench_event_loop.log",
     benchmark:
-        f"{RESULTS}/benchmarks/jobs/gas_bench_event_loop.tsv",
+        f"{RESULTS}/benchmarks/jobs/gas_bench_event_loop/gas_bench_event_loop.tsv",
     params:
         settings=config_values("gas", "benchmark_sizes", "gamma", "pbeta_form"),  # a change reruns the job
     threads: 1  # single-core throughput
     resources:
-        mem_mb=1000,
-        runtime=20,
+        **measured_resources("gas_bench_event_loop"),
     script:
         "../scripts/gas_bench_event_loop.py"
 
@@ -142,8 +142,10 @@ rule fig_bench_event_loop:
     log:
         f"{RESULTS}/logs/fig_bench_event_loop.log",
     benchmark:
-        f"{RESULTS}/benchmarks/jobs/fig_bench_event_loop.tsv",
+        f"{RESULTS}/benchmarks/jobs/fig_bench_event_loop/fig_bench_event_loop.tsv",
     threads: 1
+    resources:
+        **measured_resources("fig_bench_event_loop"),
     script:
         "../scripts/fig_bench_event_loop.py"
 

@@ -15,18 +15,17 @@ rule pbeta_mc:
     log:
         f"{RESULTS}/logs/pbeta_mc_{{p}}-{{s}}.log",
     benchmark:
-        f"{RESULTS}/benchmarks/jobs/pbeta_mc_{{p}}-{{s}}.tsv",
+        f"{RESULTS}/benchmarks/jobs/pbeta_mc/pbeta_mc_{{p}}-{{s}}.tsv",
     params:
         settings=config_values("pbeta", "beta", "samples_per_beta", "resolution", "bins"),  # a change reruns the job
         gamma=lambda wc: gamma_from_tag(wc.p, wc.s),
     # One thread per gamma: the gammas run side by side, and no job waits for two
     # free cores while a long single-threaded gas run holds one.
     threads: 1
+    resources:
+        **measured_resources("pbeta_mc"),
     # The ch. 2 results feed the fits and the approximate gas runs: start them first.
     priority: 10
-    resources:
-        mem_mb=2000,
-        runtime=120,
     script:
         "../scripts/pbeta_mc.py"
 
@@ -38,13 +37,12 @@ rule pbeta_trajectory:
     log:
         f"{RESULTS}/logs/pbeta_trajectory.log",
     benchmark:
-        f"{RESULTS}/benchmarks/jobs/pbeta_trajectory.tsv",
+        f"{RESULTS}/benchmarks/jobs/pbeta_trajectory/pbeta_trajectory.tsv",
     params:
         settings=config_values("pbeta.trajectory"),  # a change reruns the job
     threads: 1
     resources:
-        mem_mb=500,
-        runtime=5,
+        **measured_resources("pbeta_trajectory"),
     script:
         "../scripts/pbeta_trajectory.py"
 
@@ -56,13 +54,12 @@ rule pbeta_bench_exact:
     log:
         f"{RESULTS}/logs/pbeta_bench_exact.log",
     benchmark:
-        f"{RESULTS}/benchmarks/jobs/pbeta_bench_exact.tsv",
+        f"{RESULTS}/benchmarks/jobs/pbeta_bench_exact/pbeta_bench_exact.tsv",
     params:
         settings=config_values("pbeta.benchmark", "gamma", "betas", "resolutions", "samples", "reference_resolution", "target_bias"),  # a change reruns the job
     threads: 1  # measures single-core throughput
     resources:
-        mem_mb=2000,
-        runtime=60,
+        **measured_resources("pbeta_bench_exact"),
     script:
         "../scripts/pbeta_bench_exact.py"
 
@@ -74,13 +71,12 @@ rule pbeta_bench_small_beta:
     log:
         f"{RESULTS}/logs/pbeta_bench_small_beta.log",
     benchmark:
-        f"{RESULTS}/benchmarks/jobs/pbeta_bench_small_beta.tsv",
+        f"{RESULTS}/benchmarks/jobs/pbeta_bench_small_beta/pbeta_bench_small_beta.tsv",
     params:
         settings=config_values("pbeta.benchmark.small_beta"),  # a change reruns the job
     threads: 1  # measures single-core throughput
     resources:
-        mem_mb=2000,
-        runtime=30,
+        **measured_resources("pbeta_bench_small_beta"),
     script:
         "../scripts/pbeta_bench_small_beta.py"
 
@@ -94,8 +90,10 @@ rule fig_2_1:
     log:
         f"{RESULTS}/logs/fig_2_1.log",
     benchmark:
-        f"{RESULTS}/benchmarks/jobs/fig_2_1.tsv",
+        f"{RESULTS}/benchmarks/jobs/fig_2_1/fig_2_1.tsv",
     threads: 1
+    resources:
+        **measured_resources("fig_2_1"),
     script:
         "../scripts/fig_2_1.py"
 
@@ -113,8 +111,10 @@ rule fig_2_2a:
     log:
         f"{RESULTS}/logs/fig_2_2a_{{p}}-{{s}}.log",
     benchmark:
-        f"{RESULTS}/benchmarks/jobs/fig_2_2a_{{p}}-{{s}}.tsv",
+        f"{RESULTS}/benchmarks/jobs/fig_2_2a/fig_2_2a_{{p}}-{{s}}.tsv",
     threads: 1
+    resources:
+        **measured_resources("fig_2_2a"),
     script:
         "../scripts/fig_2_2a.py"
 
@@ -133,8 +133,10 @@ rule fig_bench_exact:
     log:
         f"{RESULTS}/logs/fig_bench_exact.log",
     benchmark:
-        f"{RESULTS}/benchmarks/jobs/fig_bench_exact.tsv",
+        f"{RESULTS}/benchmarks/jobs/fig_bench_exact/fig_bench_exact.tsv",
     threads: 1
+    resources:
+        **measured_resources("fig_bench_exact"),
     script:
         "../scripts/fig_bench_exact.py"
 
@@ -159,12 +161,11 @@ rule pbeta_fit:
     log:
         f"{RESULTS}/logs/pbeta_fit_{{p}}-{{s}}.log",
     benchmark:
-        f"{RESULTS}/benchmarks/jobs/pbeta_fit_{{p}}-{{s}}.tsv",
+        f"{RESULTS}/benchmarks/jobs/pbeta_fit/pbeta_fit_{{p}}-{{s}}.tsv",
     threads: 1
-    priority: 10
     resources:
-        mem_mb=1000,
-        runtime=20,
+        **measured_resources("pbeta_fit"),
+    priority: 10
     script:
         "../scripts/pbeta_fit.py"
 
@@ -178,13 +179,12 @@ rule pbeta_stability:
     log:
         f"{RESULTS}/logs/pbeta_stability_{{p}}-{{s}}.log",
     benchmark:
-        f"{RESULTS}/benchmarks/jobs/pbeta_stability_{{p}}-{{s}}.tsv",
+        f"{RESULTS}/benchmarks/jobs/pbeta_stability/pbeta_stability_{{p}}-{{s}}.tsv",
     params:
         settings=config_values("pbeta", "stability_grid"),  # a change reruns the job
     threads: 1
     resources:
-        mem_mb=1000,
-        runtime=30,
+        **measured_resources("pbeta_stability"),
     script:
         "../scripts/pbeta_stability.py"
 
@@ -203,8 +203,10 @@ rule fig_2_2b:
     log:
         f"{RESULTS}/logs/fig_2_2b_{{p}}-{{s}}.log",
     benchmark:
-        f"{RESULTS}/benchmarks/jobs/fig_2_2b_{{p}}-{{s}}.tsv",
+        f"{RESULTS}/benchmarks/jobs/fig_2_2b/fig_2_2b_{{p}}-{{s}}.tsv",
     threads: 1
+    resources:
+        **measured_resources("fig_2_2b"),
     script:
         "../scripts/fig_2_2b.py"
 
@@ -223,8 +225,10 @@ rule fig_pbeta_fit:
     log:
         f"{RESULTS}/logs/fig_pbeta_fit_{{p}}-{{s}}.log",
     benchmark:
-        f"{RESULTS}/benchmarks/jobs/fig_pbeta_fit_{{p}}-{{s}}.tsv",
+        f"{RESULTS}/benchmarks/jobs/fig_pbeta_fit/fig_pbeta_fit_{{p}}-{{s}}.tsv",
     threads: 1
+    resources:
+        **measured_resources("fig_pbeta_fit"),
     script:
         "../scripts/fig_pbeta_fit.py"
 
@@ -242,8 +246,10 @@ rule fig_pbeta_stability:
     log:
         f"{RESULTS}/logs/fig_pbeta_stability_{{p}}-{{s}}.log",
     benchmark:
-        f"{RESULTS}/benchmarks/jobs/fig_pbeta_stability_{{p}}-{{s}}.tsv",
+        f"{RESULTS}/benchmarks/jobs/fig_pbeta_stability/fig_pbeta_stability_{{p}}-{{s}}.tsv",
     threads: 1
+    resources:
+        **measured_resources("fig_pbeta_stability"),
     script:
         "../scripts/fig_pbeta_stability.py"
 
@@ -273,13 +279,12 @@ rule pbeta_bench_samplers:
     log:
         f"{RESULTS}/logs/pbeta_bench_samplers_{{p}}-{{s}}.log",
     benchmark:
-        f"{RESULTS}/benchmarks/jobs/pbeta_bench_samplers_{{p}}-{{s}}.tsv",
+        f"{RESULTS}/benchmarks/jobs/pbeta_bench_samplers/pbeta_bench_samplers_{{p}}-{{s}}.tsv",
     params:
         settings=config_values("pbeta.benchmark", "sampler_samples"),  # a change reruns the job
     threads: 1  # measures single-core throughput
     resources:
-        mem_mb=1500,
-        runtime=30,
+        **measured_resources("pbeta_bench_samplers"),
     script:
         "../scripts/pbeta_bench_samplers.py"
 
@@ -297,8 +302,10 @@ rule fig_bench_samplers:
     log:
         f"{RESULTS}/logs/fig_bench_samplers_{{p}}-{{s}}.log",
     benchmark:
-        f"{RESULTS}/benchmarks/jobs/fig_bench_samplers_{{p}}-{{s}}.tsv",
+        f"{RESULTS}/benchmarks/jobs/fig_bench_samplers/fig_bench_samplers_{{p}}-{{s}}.tsv",
     threads: 1
+    resources:
+        **measured_resources("fig_bench_samplers"),
     script:
         "../scripts/fig_bench_samplers.py"
 

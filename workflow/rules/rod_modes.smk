@@ -10,14 +10,13 @@ rule rod_modes_quiet:
     log:
         f"{RESULTS}/logs/rod_modes_quiet_{{p}}-{{s}}.log",
     benchmark:
-        f"{RESULTS}/benchmarks/jobs/rod_modes_quiet_{{p}}-{{s}}.tsv",
+        f"{RESULTS}/benchmarks/jobs/rod_modes_quiet/rod_modes_quiet_{{p}}-{{s}}.tsv",
     params:
         settings=config_values("rod_modes.quiet"),  # a change reruns the job
         gamma=lambda wc: gamma_from_tag(wc.p, wc.s),
     threads: 1
     resources:
-        mem_mb=1000,
-        runtime=10,
+        **measured_resources("rod_modes_quiet"),
     script:
         "../scripts/rod_modes_quiet.py"
 
@@ -29,7 +28,7 @@ rule rod_modes_sample:
     log:
         f"{RESULTS}/logs/rod_modes_sample_{{p}}-{{s}}_beta{{beta}}_n{{n}}.log",
     benchmark:
-        f"{RESULTS}/benchmarks/jobs/rod_modes_sample_{{p}}-{{s}}_beta{{beta}}_n{{n}}.tsv",
+        f"{RESULTS}/benchmarks/jobs/rod_modes_sample/rod_modes_sample_{{p}}-{{s}}_beta{{beta}}_n{{n}}.tsv",
     params:
         settings=config_values("rod_modes.conjecture"),  # a change reruns the job
         gamma=lambda wc: gamma_from_tag(wc.p, wc.s),
@@ -39,8 +38,7 @@ rule rod_modes_sample:
         n=r"\d+",
     threads: 1
     resources:
-        mem_mb=1000,
-        runtime=30,
+        **measured_resources("rod_modes_sample"),
     script:
         "../scripts/rod_modes_sample.py"
 
@@ -52,7 +50,7 @@ rule rod_modes_exact:
     log:
         f"{RESULTS}/logs/rod_modes_exact_{{p}}-{{s}}_beta{{beta}}.log",
     benchmark:
-        f"{RESULTS}/benchmarks/jobs/rod_modes_exact_{{p}}-{{s}}_beta{{beta}}.tsv",
+        f"{RESULTS}/benchmarks/jobs/rod_modes_exact/rod_modes_exact_{{p}}-{{s}}_beta{{beta}}.tsv",
     params:
         settings=config_values("rod_modes.conjecture"),  # a change reruns the job
         gamma=lambda wc: gamma_from_tag(wc.p, wc.s),
@@ -60,8 +58,7 @@ rule rod_modes_exact:
         beta=r"[0-9.e+-]+",
     threads: 1
     resources:
-        mem_mb=1000,
-        runtime=20,
+        **measured_resources("rod_modes_exact"),
     script:
         "../scripts/rod_modes_exact.py"
 
@@ -76,13 +73,12 @@ rule rod_modes_conjecture:
     log:
         f"{RESULTS}/logs/rod_modes_conjecture.log",
     benchmark:
-        f"{RESULTS}/benchmarks/jobs/rod_modes_conjecture.tsv",
+        f"{RESULTS}/benchmarks/jobs/rod_modes_conjecture/rod_modes_conjecture.tsv",
     params:
         settings=config_values("rod_modes.conjecture"),  # a change reruns the job
     threads: 1
     resources:
-        mem_mb=1000,
-        runtime=5,
+        **measured_resources("rod_modes_conjecture"),
     script:
         "../scripts/rod_modes_conjecture.py"
 
@@ -94,13 +90,12 @@ rule rod_modes_bench:
     log:
         f"{RESULTS}/logs/rod_modes_bench.log",
     benchmark:
-        f"{RESULTS}/benchmarks/jobs/rod_modes_bench.tsv",
+        f"{RESULTS}/benchmarks/jobs/rod_modes_bench/rod_modes_bench.tsv",
     params:
         settings=config_values("rod_modes.benchmark"),  # a change reruns the job
     threads: 1  # single-core throughput
     resources:
-        mem_mb=1000,
-        runtime=10,
+        **measured_resources("rod_modes_bench"),
     script:
         "../scripts/rod_modes_bench.py"
 
@@ -112,13 +107,12 @@ rule rod_modes_fixed_step:
     log:
         f"{RESULTS}/logs/rod_modes_fixed_step.log",
     benchmark:
-        f"{RESULTS}/benchmarks/jobs/rod_modes_fixed_step.tsv",
+        f"{RESULTS}/benchmarks/jobs/rod_modes_fixed_step/rod_modes_fixed_step.tsv",
     params:
         settings=config_values("rod_modes.fixed_step"),  # a change reruns the job
     threads: 1  # single-core throughput
     resources:
-        mem_mb=1000,
-        runtime=10,
+        **measured_resources("rod_modes_fixed_step"),
     script:
         "../scripts/rod_modes_fixed_step.py"
 
@@ -144,12 +138,14 @@ rule rod_modes_figure:
         ),
         f"{RESULTS}/figures/{{figure}}.pdf",
     log:
-        f"{RESULTS}/logs/{{figure}}.log",
+        f"{RESULTS}/logs/figure_{{figure}}.log",  # rod_modes_conjecture.log is the rule's
     benchmark:
-        f"{RESULTS}/benchmarks/jobs/{{figure}}.tsv",
+        f"{RESULTS}/benchmarks/jobs/rod_modes_figure/{{figure}}.tsv",
     wildcard_constraints:
         figure="|".join(ROD_MODES_FIGURE_INPUT),
     threads: 1
+    resources:
+        **measured_resources("rod_modes_figure"),
     script:
         "../scripts/fig_rod_modes.py"
 

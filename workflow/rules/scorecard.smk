@@ -27,14 +27,13 @@ rule scorecard:
     log:
         f"{RESULTS}/logs/scorecard.log",
     benchmark:
-        f"{RESULTS}/benchmarks/jobs/scorecard.tsv",
+        f"{RESULTS}/benchmarks/jobs/scorecard/scorecard.tsv",
     params:
         # The claims' keys, values and tolerances: a change of the registry reruns the rule.
         claims=scorecard_fingerprint(config),
     threads: 1
     resources:
-        mem_mb=1000,
-        runtime=5,
+        **measured_resources("scorecard"),
     script:
         "../scripts/scorecard.py"
 

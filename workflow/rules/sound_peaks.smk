@@ -16,7 +16,7 @@ rule sound_peaks_run:
     log:
         f"{RESULTS}/logs/sound_peaks_run_{{system}}_r{{k}}.log",
     benchmark:
-        f"{RESULTS}/benchmarks/jobs/sound_peaks_run_{{system}}_r{{k}}.tsv",
+        f"{RESULTS}/benchmarks/jobs/sound_peaks_run/sound_peaks_run_{{system}}_r{{k}}.tsv",
     params:
         settings=sound_peak_settings,  # a change to one of them reruns the run
     wildcard_constraints:
@@ -24,8 +24,7 @@ rule sound_peaks_run:
         k=r"\d+",
     threads: 1
     resources:
-        mem_mb=4000,
-        runtime=60,
+        **measured_resources("sound_peaks_run"),
     script:
         "../scripts/sound_peaks_run.py"
 
@@ -39,15 +38,14 @@ rule sound_peaks_collapse:
     log:
         f"{RESULTS}/logs/sound_peaks_collapse_{{system}}.log",
     benchmark:
-        f"{RESULTS}/benchmarks/jobs/sound_peaks_collapse_{{system}}.tsv",
+        f"{RESULTS}/benchmarks/jobs/sound_peaks_collapse/sound_peaks_collapse_{{system}}.tsv",
     params:
         window=SOUND_PEAKS["window"],
     wildcard_constraints:
         system="|".join(SOUND_PEAK_SYSTEMS),
     threads: 1
     resources:
-        mem_mb=4000,
-        runtime=10,
+        **measured_resources("sound_peaks_collapse"),
     script:
         "../scripts/sound_peaks_collapse.py"
 
@@ -66,10 +64,12 @@ rule sound_peaks_figure:
     log:
         f"{RESULTS}/logs/sound_peaks_figure_{{system}}.log",
     benchmark:
-        f"{RESULTS}/benchmarks/jobs/sound_peaks_figure_{{system}}.tsv",
+        f"{RESULTS}/benchmarks/jobs/sound_peaks_figure/sound_peaks_figure_{{system}}.tsv",
     wildcard_constraints:
         system="|".join(SOUND_PEAK_SYSTEMS),
     threads: 1
+    resources:
+        **measured_resources("sound_peaks_figure"),
     script:
         "../scripts/fig_sound_peaks.py"
 
@@ -89,8 +89,10 @@ rule sound_peaks_compare:
     log:
         f"{RESULTS}/logs/sound_peaks_compare.log",
     benchmark:
-        f"{RESULTS}/benchmarks/jobs/sound_peaks_compare.tsv",
+        f"{RESULTS}/benchmarks/jobs/sound_peaks_compare/sound_peaks_compare.tsv",
     threads: 1
+    resources:
+        **measured_resources("sound_peaks_compare"),
     script:
         "../scripts/fig_sound_peaks_compare.py"
 

@@ -9,11 +9,10 @@ rule spheres_modes:
     log:
         f"{RESULTS}/logs/spheres_modes.log",
     benchmark:
-        f"{RESULTS}/benchmarks/jobs/spheres_modes.tsv",
+        f"{RESULTS}/benchmarks/jobs/spheres_modes/spheres_modes.tsv",
     threads: 1
     resources:
-        mem_mb=500,
-        runtime=5,
+        **measured_resources("spheres_modes"),
     script:
         "../scripts/spheres_modes.py"
 
@@ -27,8 +26,10 @@ rule fig_5_1:
     log:
         f"{RESULTS}/logs/fig_5_1.log",
     benchmark:
-        f"{RESULTS}/benchmarks/jobs/fig_5_1.tsv",
+        f"{RESULTS}/benchmarks/jobs/fig_5_1/fig_5_1.tsv",
     threads: 1
+    resources:
+        **measured_resources("fig_5_1"),
     script:
         "../scripts/fig_5_1.py"
 
@@ -50,15 +51,14 @@ rule spheres_collision:
     log:
         f"{RESULTS}/logs/spheres_collision_{{scene}}.log",
     benchmark:
-        f"{RESULTS}/benchmarks/jobs/spheres_collision_{{scene}}.tsv",
+        f"{RESULTS}/benchmarks/jobs/spheres_collision/spheres_collision_{{scene}}.tsv",
     wildcard_constraints:
         scene="|".join(SPHERE_SCENES),
     params:
         scene=lambda wc: SPHERE_SCENES[wc.scene],
     threads: 1  # the simulator is serial
     resources:
-        mem_mb=2000,
-        runtime=60,
+        **measured_resources("spheres_collision"),
     script:
         "../scripts/spheres_collision.py"
 
@@ -70,13 +70,12 @@ rule spheres_fixed_step:
     log:
         f"{RESULTS}/logs/spheres_fixed_step.log",
     benchmark:
-        f"{RESULTS}/benchmarks/jobs/spheres_fixed_step.tsv",
+        f"{RESULTS}/benchmarks/jobs/spheres_fixed_step/spheres_fixed_step.tsv",
     params:
         fixed_step=config["spheres"]["fixed_step"],  # a change reruns the rule
     threads: 1  # single-core timings
     resources:
-        mem_mb=2000,
-        runtime=30,
+        **measured_resources("spheres_fixed_step"),
     script:
         "../scripts/spheres_fixed_step.py"
 
@@ -105,12 +104,14 @@ rule spheres_figure:
     log:
         f"{RESULTS}/logs/{{figure}}.log",
     benchmark:
-        f"{RESULTS}/benchmarks/jobs/{{figure}}.tsv",
+        f"{RESULTS}/benchmarks/jobs/spheres_figure/{{figure}}.tsv",
     wildcard_constraints:
         figure="|".join(SPHERES_FIGURE_INPUT),
     params:
         fig_5_6=config["spheres"]["fig_5_6"],
     threads: 1
+    resources:
+        **measured_resources("spheres_figure"),
     script:
         "../scripts/fig_spheres.py"
 
@@ -132,7 +133,7 @@ rule spheres_point:
     log:
         f"{RESULTS}/logs/spheres_point_{{point}}.log",
     benchmark:
-        f"{RESULTS}/benchmarks/jobs/spheres_point_{{point}}.tsv",
+        f"{RESULTS}/benchmarks/jobs/spheres_point/spheres_point_{{point}}.tsv",
     wildcard_constraints:
         point="|".join(re.escape(name) for name in SPHERE_POINTS),
     params:
@@ -140,8 +141,7 @@ rule spheres_point:
         sigma=config["spheres"]["sigma"],
     threads: 1  # the simulator is serial: sweeps parallelise over points
     resources:
-        mem_mb=3000,
-        runtime=lambda wc: sphere_point_minutes(SPHERE_POINTS[wc.point]),
+        **measured_resources("spheres_point"),
     script:
         "../scripts/spheres_point.py"
 
@@ -153,14 +153,13 @@ rule spheres_first_order:
     log:
         f"{RESULTS}/logs/spheres_first_order.log",
     benchmark:
-        f"{RESULTS}/benchmarks/jobs/spheres_first_order.tsv",
+        f"{RESULTS}/benchmarks/jobs/spheres_first_order/spheres_first_order.tsv",
     params:
         first_order=config["spheres"]["first_order"],
         sigma=config["spheres"]["sigma"],
     threads: 1
     resources:
-        mem_mb=2000,
-        runtime=15,
+        **measured_resources("spheres_first_order"),
     script:
         "../scripts/spheres_first_order.py"
 
@@ -173,14 +172,13 @@ rule spheres_quasi_static:
     log:
         f"{RESULTS}/logs/spheres_quasi_static.log",
     benchmark:
-        f"{RESULTS}/benchmarks/jobs/spheres_quasi_static.tsv",
+        f"{RESULTS}/benchmarks/jobs/spheres_quasi_static/spheres_quasi_static.tsv",
     params:
         quasi_static=config["spheres"]["quasi_static"],
         sigma=config["spheres"]["sigma"],
     threads: 1
     resources:
-        mem_mb=4000,
-        runtime=15,
+        **measured_resources("spheres_quasi_static"),
     script:
         "../scripts/spheres_quasi_static.py"
 
@@ -197,14 +195,13 @@ rule spheres_summary:
     log:
         f"{RESULTS}/logs/spheres_summary.log",
     benchmark:
-        f"{RESULTS}/benchmarks/jobs/spheres_summary.tsv",
+        f"{RESULTS}/benchmarks/jobs/spheres_summary/spheres_summary.tsv",
     params:
         points=[asdict(p) for p in SPHERE_POINTS.values()],
         sweeps=config["spheres"]["sweeps"],
     threads: 1
     resources:
-        mem_mb=2000,
-        runtime=5,
+        **measured_resources("spheres_summary"),
     script:
         "../scripts/spheres_summary.py"
 
@@ -227,12 +224,14 @@ rule spheres_sweep_figure:
     log:
         f"{RESULTS}/logs/{{figure}}.log",
     benchmark:
-        f"{RESULTS}/benchmarks/jobs/{{figure}}.tsv",
+        f"{RESULTS}/benchmarks/jobs/spheres_sweep_figure/{{figure}}.tsv",
     wildcard_constraints:
         figure="|".join(SWEEP_FIGURES),
     params:
         sweep=lambda wc: [p.name for p in SPHERE_SWEEPS[SWEEP_FIGURES[wc.figure][0]]],
     threads: 1
+    resources:
+        **measured_resources("spheres_sweep_figure"),
     script:
         "../scripts/fig_spheres_sweeps.py"
 

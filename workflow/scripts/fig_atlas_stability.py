@@ -89,7 +89,7 @@ ax_positive.set_xlabel("b")
 ax_positive.set_ylabel("a")
 ax_positive.set_title(rf"(d) analytic $p_\beta$ (2.68), $\gamma$ = {stability.attrs['gamma']}: "
                       "red where it is negative somewhere", fontsize=9)  # fmt: skip
-ax_positive.legend(fontsize=7, frameon=False)
+ax_positive.legend(fontsize=7, loc="lower right")
 
 # (e) The grid atom at small beta.
 atom = read_dataset(inputs.small_beta)
@@ -97,7 +97,11 @@ for beta in atom.beta.values:
     at = atom.sel(beta=beta)
     ax_atom.plot(at.steps_per_beta, at.atom, "o-", label=rf"$\beta$ = {beta:g}")
 ax_atom.set_xscale("log")
-ax_atom.set_yscale("symlog", linthresh=1e-4)
+# log where every run left draws on the atom; symlog keeps an atom-free run (0) visible
+if (atom.atom.values > 0).all():
+    ax_atom.set_yscale("log")
+else:
+    ax_atom.set_yscale("symlog", linthresh=1e-4)
 ax_atom.set_xlabel(r"steps per $\beta$ ($\beta/\Delta\tau$)")
 ax_atom.set_ylabel(r"fraction of draws at $\varepsilon = 1/\xi$")
 ax_atom.set_title("(e) memory equation at small β: the grid atom", fontsize=9)
