@@ -17,17 +17,21 @@ RESULTS = f"results/{RUN}"
 
 #: Each rule's memory (MB) and runtime (minutes), derived from the benchmark files of a
 #: measured run by tools/measure_resources.py (the file records the measurement).
-_MEASURED_RESOURCES = yaml.safe_load((Path(workflow.basedir) / "resources.yaml").read_text())
+# (workflow/resources.yaml, found from this file, so that a Snakefile elsewhere may
+# include it)
+_MEASURED_RESOURCES = yaml.safe_load(
+    Path(workflow.source_path("../resources.yaml")).read_text()
+)
 
 
-def measured_resources(rule):
-    """``resources`` of ``rule`` (mem_mb, runtime) from workflow/resources.yaml."""
+def measured_resources(name):
+    """``resources`` (mem_mb, runtime) of the rule ``name`` from workflow/resources.yaml."""
     try:
-        entry = _MEASURED_RESOURCES[rule]
+        entry = _MEASURED_RESOURCES[name]
     except KeyError:
         raise ValueError(
-            f"rule {rule!r} has no measured resources in workflow/resources.yaml: run it "
-            "once and then python tools/measure_resources.py results/<run>"
+            f"no measured resources for {name!r} in workflow/resources.yaml; run the "
+            "workflow once, then python tools/measure_resources.py results/<run>"
         ) from None
     return {"mem_mb": entry["mem_mb"], "runtime": entry["runtime"]}
 
