@@ -15,7 +15,9 @@ Snakemake 9.27 answers SIGTERM by finishing the running jobs, but its handler ta
 scheduler's lock (``JobScheduler.exit_gracefully``), a non-reentrant ``threading.Lock``
 that the main thread, where Python runs signal handlers, also holds while it selects jobs.
 A signal in that moment leaves Snakemake waiting for itself: one CI run hung there, its
-log ending at "Select jobs to execute...". So, as a session manager ends a process that
+log ending at "Select jobs to execute...", and the stacks dumped in a later one show the
+main thread in ``exit_gracefully`` called from inside ``run_selector`` while the ILP
+solver ran. So, as a session manager ends a process that
 outlives its grace period, the test then dumps Snakemake's stacks into the log, kills it
 (SIGKILL), cancels the jobs it had submitted and unlocks the directory: the rerun faces
 the harder case, jobs killed mid-write and Snakemake's own records cut off.
