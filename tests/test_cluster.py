@@ -90,11 +90,21 @@ def _terminate(run, log, spool, workdir):
     return True
 
 
+#: Absolute tolerance of the finite-mode rods' collisions (rod_modes/samples): a contact
+#: is accepted anywhere the gap is within CONTACT_TOLERANCE = 1e-12 and closing, so a
+#: δ-collision at a closing speed ṙ is placed only to 1e-12/|ṙ|, and ε, after many of
+#: them, some closing slowly, is set by the method to well below 1e-9 but not to 1e-12.
+#: Two runs of one job were seen to differ by up to 8.4e-11 in 11 of 200 collisions
+#: (N_mod = 16), while 189 agreed to the last digit.
+ROD_COLLISION_ATOL = 1e-9
+
+
 def _assert_equal_to_rounding(actual, desired, where):
     if np.issubdtype(np.asarray(actual).dtype, np.floating):
         # relative 1e-12, and absolute 1e-12 for differences of nearly equal numbers
         # (rod_modes/quiet's ε − γ carries the 6e-14 of ε at 0.008)
-        np.testing.assert_allclose(actual, desired, rtol=1e-12, atol=1e-12, err_msg=where)
+        atol = ROD_COLLISION_ATOL if "rod_modes/samples/" in where else 1e-12
+        np.testing.assert_allclose(actual, desired, rtol=1e-12, atol=atol, err_msg=where)
     else:
         np.testing.assert_array_equal(actual, desired, err_msg=where)
 
