@@ -5,14 +5,15 @@
 
 from restitution.atlas import PAIRS as ATLAS_PAIRS
 
+# The files come from the rules that write them (rules.<name>.output), not written again.
 ATLAS_SOURCES = {
-    "exact": f"{RESULTS}/benchmarks/exact.nc",
-    "ensemble": f"{RESULTS}/gas/ensemble_summary.nc",
-    "spheres_summary": f"{RESULTS}/spheres/summary.nc",
-    "quasi_static": f"{RESULTS}/spheres/quasi_static.nc",
-    "rods_fixed_step": f"{RESULTS}/benchmarks/rod_modes_fixed_step.nc",
-    "rods_bench": f"{RESULTS}/benchmarks/rod_modes.nc",
-    "spheres_fixed_step": f"{RESULTS}/benchmarks/spheres_fixed_step.nc",
+    "exact": rules.pbeta_bench_exact.output[0],
+    "ensemble": rules.gas_ensemble_summary.output[0],
+    "spheres_summary": rules.spheres_summary.output[0],
+    "quasi_static": rules.spheres_quasi_static.output[0],
+    "rods_fixed_step": rules.rod_modes_fixed_step.output[0],
+    "rods_bench": rules.rod_modes_bench.output[0],
+    "spheres_fixed_step": rules.spheres_fixed_step.output[0],
     "samplers": [f"{RESULTS}/benchmarks/samplers_{t}.nc" for t in PBETA_FIG_TAGS],
 }
 #: The stability map's p_beta panel: the form fitted at the gas' gamma (else the first).
@@ -63,12 +64,12 @@ rule atlas_figures:
 rule atlas_stability:
     """Where each method fails: collapse, missed contacts, contact regime, p_beta < 0, grid atom."""
     input:
-        collapse=f"{RESULTS}/gas/collapse_map.nc",
-        rods_fixed_step=f"{RESULTS}/benchmarks/rod_modes_fixed_step.nc",
-        spheres_fixed_step=f"{RESULTS}/benchmarks/spheres_fixed_step.nc",
-        spheres_summary=f"{RESULTS}/spheres/summary.nc",
+        collapse=rules.gas_collapse_map.output[0],
+        rods_fixed_step=ATLAS_SOURCES["rods_fixed_step"],
+        spheres_fixed_step=ATLAS_SOURCES["spheres_fixed_step"],
+        spheres_summary=ATLAS_SOURCES["spheres_summary"],
         pbeta_stability=f"{RESULTS}/pbeta/stability_{ATLAS_STABILITY_TAG}.nc",
-        small_beta=f"{RESULTS}/benchmarks/exact_small_beta.nc",
+        small_beta=rules.pbeta_bench_small_beta.output[0],
     output:
         report(f"{RESULTS}/figures/atlas_stability.png", caption="../report/atlas_stability.rst",
                category="Atlas", subcategory="stability map"),
